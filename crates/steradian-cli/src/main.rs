@@ -1,0 +1,4 @@
+//! `steradian`: the command-line face of the steradian core.
+fn main() {
+    println!("steradian");
+}
