@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Exactly what CI runs on the code: formatting, lints, all tests (unit, integration,
+# doc tests), then one summary line "N passed, N failed" over every test binary.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+
+t0=$SECONDS
+echo "== cargo fmt --check"
+cargo fmt --all -- --check
+echo "== cargo clippy (native, -D warnings)"
+cargo clippy --workspace --all-targets --locked -- -D warnings
+echo "== cargo test --workspace (unit, integration, doc tests)"
+set +e
+cargo test --workspace --locked 2>&1 | tee "$log"
+status=${PIPESTATUS[0]}
+set -e
+summary=$(awk '/^test result:/ {
+    for (i = 1; i <= NF; i++) {
+      if ($(i + 1) ~ /^passed/) p += $i
+      if ($(i + 1) ~ /^failed/) f += $i
+      if ($(i + 1) ~ /^ignored/) s += $i
+    }
+  } END { printf "%d passed, %d failed, %d skipped", p, f, s }' "$log")
+echo "== checks took $((SECONDS - t0)) s"
+echo "$summary"
+exit "$status"
