@@ -31,6 +31,7 @@
 #![forbid(unsafe_code)]
 
 pub mod error;
+pub mod estimate;
 pub mod geometry;
 pub mod math;
 pub mod naive;

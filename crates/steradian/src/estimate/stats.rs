@@ -153,13 +153,19 @@ mod tests {
         let mean = xs.iter().sum::<f64>() / xs.len() as f64;
         let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / 999.0;
         let mut w = Welford::new();
-        xs.iter().for_each(|x| w.push(*x));
+        for x in &xs {
+            w.push(*x);
+        }
         assert!((w.mean() - mean).abs() < 1e-9, "mean");
         assert!((w.variance() - var).abs() < 1e-9 * var, "variance");
         let mut a = Welford::new();
         let mut b = Welford::new();
-        xs[..300].iter().for_each(|x| a.push(*x));
-        xs[300..].iter().for_each(|x| b.push(*x));
+        for x in &xs[..300] {
+            a.push(*x);
+        }
+        for x in &xs[300..] {
+            b.push(*x);
+        }
         a.merge(&b);
         assert!((a.mean() - mean).abs() < 1e-9, "merged mean");
         assert!((a.variance() - var).abs() < 1e-9 * var, "merged variance");
