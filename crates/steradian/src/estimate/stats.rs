@@ -147,16 +147,20 @@ mod tests {
 
     #[test]
     fn welford_matches_two_pass_and_merge_matches_serial() {
-        let xs: Vec<f64> = (0..1000)
-            .map(|i| (f64::from(i) * 0.37).sin() * 10.0 + 1e6)
+        // Values 1e6 + small: the reference mean and variance are formed from the small
+        // parts, which are exact, so the reference is accurate to a few ulps.
+        let small: Vec<f64> = (0..1000)
+            .map(|i| (f64::from(i) * 0.37).sin() * 10.0)
             .collect();
-        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
-        let var = xs.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / 999.0;
+        let xs: Vec<f64> = small.iter().map(|d| d + 1e6).collect();
+        let ms = small.iter().sum::<f64>() / 1000.0;
+        let mean = 1e6 + ms;
+        let var = small.iter().map(|x| (x - ms) * (x - ms)).sum::<f64>() / 999.0;
         let mut w = Welford::new();
         for x in &xs {
             w.push(*x);
         }
-        assert!((w.mean() - mean).abs() < 1e-9, "mean");
+        assert!((w.mean() - mean).abs() < 1e-9, "mean {} vs {mean}", w.mean());
         assert!((w.variance() - var).abs() < 1e-9 * var, "variance");
         let mut a = Welford::new();
         let mut b = Welford::new();
