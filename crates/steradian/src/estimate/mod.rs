@@ -1,5 +1,6 @@
 //! Estimators of the irradiance E = ∫Ω L cosθ dω: over solid angle, in (θ, φ), over the
 //! emitters' area, and by product quadrature; their statistics and their runs.
 
+pub mod engine;
 pub mod prepared;
 pub mod stats;

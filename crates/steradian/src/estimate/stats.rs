@@ -160,7 +160,11 @@ mod tests {
         for x in &xs {
             w.push(*x);
         }
-        assert!((w.mean() - mean).abs() < 1e-9, "mean {} vs {mean}", w.mean());
+        assert!(
+            (w.mean() - mean).abs() < 1e-9,
+            "mean {} vs {mean}",
+            w.mean()
+        );
         assert!((w.variance() - var).abs() < 1e-9 * var, "variance");
         let mut a = Welford::new();
         let mut b = Welford::new();

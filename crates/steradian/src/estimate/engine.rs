@@ -1,0 +1,132 @@
+//! Deterministic, parallel, cancellable accumulation of Monte Carlo samples.
+//!
+//! Samples are processed in fixed chunks of [`CHUNK`] consecutive indices. Each chunk
+//! gets its own [`Welford`] accumulator, and the chunks are merged in index order, so the
+//! result does not depend on how many threads ran the chunks (or whether any did): a
+//! given seed gives the same bits on 1 thread, on 16, and on wasm32 without threads.
+
+use super::stats::Welford;
+use crate::error::{Error, Result};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Number of consecutive sample indices per chunk.
+pub const CHUNK: u64 = 1024;
+
+/// Chunks handed to the thread pool at once (bounds memory for huge sample counts and
+/// sets how often cancellation is checked).
+const GROUP: u64 = 256;
+
+/// Accumulates `sample(i)` for i in 0..n. `sample` returns `Some(value)` for a sample
+/// and `None` for a sample whose pdf was zero (a counted zero contribution).
+///
+/// Runs on the rayon pool when the `parallel` feature is on (default), serially
+/// otherwise; the result is bit-identical either way. `cancel`, when set, stops the work
+/// at the next group of chunks.
+///
+/// # Errors
+/// [`Error::Cancelled`] when `cancel` was set.
+pub fn accumulate<F>(n: u64, sample: F, cancel: Option<&AtomicBool>) -> Result<Welford>
+where
+    F: Fn(u64) -> Option<f64> + Sync,
+{
+    let chunks = n.div_ceil(CHUNK);
+    let mut total = Welford::new();
+    let mut g = 0;
+    while g < chunks {
+        if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return Err(Error::Cancelled);
+        }
+        let end = (g + GROUP).min(chunks);
+        let run_chunk = |c: u64| {
+            let mut w = Welford::new();
+            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
+                match sample(i) {
+                    Some(x) => w.push(x),
+                    None => w.push_zero_pdf(),
+                }
+            }
+            w
+        };
+        #[cfg(feature = "parallel")]
+        let parts: Vec<Welford> = {
+            use rayon::prelude::*;
+            (g..end).into_par_iter().map(run_chunk).collect()
+        };
+        #[cfg(not(feature = "parallel"))]
+        let parts: Vec<Welford> = (g..end).map(run_chunk).collect();
+        for w in &parts {
+            total.merge(w);
+        }
+        g = end;
+    }
+    Ok(total)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn f(i: u64) -> Option<f64> {
+        if i % 7 == 3 {
+            None
+        } else {
+            Some(((i as f64) * 0.618_033_988_749).fract())
+        }
+    }
+
+    #[test]
+    fn chunked_result_equals_serial_welford_count_and_is_thread_independent() {
+        let n = 10 * CHUNK + 17;
+        let w = accumulate(n, f, None).unwrap();
+        assert_eq!(w.count(), n, "every sample counted");
+        assert_eq!(
+            w.zero_pdf(),
+            (0..n).filter(|i| i % 7 == 3).count() as u64,
+            "zero pdfs"
+        );
+        let mut serial = Welford::new();
+        for i in 0..n {
+            match f(i) {
+                Some(x) => serial.push(x),
+                None => serial.push_zero_pdf(),
+            }
+        }
+        assert!(
+            (w.mean() - serial.mean()).abs() < 1e-14,
+            "same mean as serial"
+        );
+        #[cfg(feature = "parallel")]
+        {
+            let one = rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .build()
+                .unwrap()
+                .install(|| accumulate(n, f, None).unwrap());
+            let three = rayon::ThreadPoolBuilder::new()
+                .num_threads(3)
+                .build()
+                .unwrap()
+                .install(|| accumulate(n, f, None).unwrap());
+            assert_eq!(
+                one.mean().to_bits(),
+                three.mean().to_bits(),
+                "bit-identical mean"
+            );
+            assert_eq!(
+                one.variance().to_bits(),
+                w.variance().to_bits(),
+                "bit-identical var"
+            );
+        }
+    }
+
+    #[test]
+    fn cancellation_stops_with_an_error() {
+        let stop = AtomicBool::new(true);
+        assert_eq!(
+            accumulate(1 << 20, f, Some(&stop)),
+            Err(Error::Cancelled),
+            "cancelled"
+        );
+    }
+}
