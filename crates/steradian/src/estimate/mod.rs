@@ -3,4 +3,5 @@
 
 pub mod engine;
 pub mod prepared;
+pub mod quadrature;
 pub mod stats;
