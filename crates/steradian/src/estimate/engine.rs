@@ -37,29 +37,43 @@ where
             return Err(Error::Cancelled);
         }
         let end = (g + GROUP).min(chunks);
-        let run_chunk = |c: u64| {
-            let mut w = Welford::new();
-            for i in c * CHUNK..((c + 1) * CHUNK).min(n) {
-                match sample(i) {
-                    Some(x) => w.push(x),
-                    None => w.push_zero_pdf(),
-                }
-            }
-            w
-        };
-        #[cfg(feature = "parallel")]
-        let parts: Vec<Welford> = {
-            use rayon::prelude::*;
-            (g..end).into_par_iter().map(run_chunk).collect()
-        };
-        #[cfg(not(feature = "parallel"))]
-        let parts: Vec<Welford> = (g..end).map(run_chunk).collect();
-        for w in &parts {
-            total.merge(w);
-        }
+        accumulate_range(&mut total, g * CHUNK, (end * CHUNK).min(n), &sample);
         g = end;
     }
     Ok(total)
+}
+
+/// Accumulates `sample(i)` for i in `start..end` (chunk-aligned: `start` must be a
+/// multiple of [`CHUNK`]) into `acc`, chunk by chunk in index order, exactly as
+/// [`accumulate`] would for those chunks. Time-sliced callers (the web app) use it to
+/// spread one run over several frames and still get the same bits.
+pub fn accumulate_range<F>(acc: &mut Welford, start: u64, end: u64, sample: &F)
+where
+    F: Fn(u64) -> Option<f64> + Sync,
+{
+    debug_assert!(start.is_multiple_of(CHUNK), "chunk-aligned start");
+    let first = start / CHUNK;
+    let last = end.div_ceil(CHUNK);
+    let run_chunk = |c: u64| {
+        let mut w = Welford::new();
+        for i in (c * CHUNK).max(start)..((c + 1) * CHUNK).min(end) {
+            match sample(i) {
+                Some(x) => w.push(x),
+                None => w.push_zero_pdf(),
+            }
+        }
+        w
+    };
+    #[cfg(feature = "parallel")]
+    let parts: Vec<Welford> = {
+        use rayon::prelude::*;
+        (first..last).into_par_iter().map(run_chunk).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let parts: Vec<Welford> = (first..last).map(run_chunk).collect();
+    for w in &parts {
+        acc.merge(w);
+    }
 }
 
 #[cfg(test)]
@@ -127,6 +141,21 @@ mod tests {
             accumulate(1 << 20, f, Some(&stop)),
             Err(Error::Cancelled),
             "cancelled"
+        );
+    }
+
+    #[test]
+    fn range_pieces_give_the_same_bits_as_one_call() {
+        let n = 5 * CHUNK + 3;
+        let whole = accumulate(n, f, None).unwrap();
+        let mut acc = Welford::new();
+        accumulate_range(&mut acc, 0, 2 * CHUNK, &f);
+        accumulate_range(&mut acc, 2 * CHUNK, n, &f);
+        assert_eq!(acc.mean().to_bits(), whole.mean().to_bits(), "mean bits");
+        assert_eq!(
+            acc.variance().to_bits(),
+            whole.variance().to_bits(),
+            "variance bits"
         );
     }
 }
