@@ -4,4 +4,5 @@
 pub mod engine;
 pub mod prepared;
 pub mod quadrature;
+pub mod runs;
 pub mod stats;

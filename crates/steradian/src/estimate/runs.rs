@@ -1,0 +1,416 @@
+//! Convergence studies and the speed-vs-accuracy comparison, as resumable jobs.
+//!
+//! A [`ConvergeJob`] does a bounded amount of work per [`ConvergeJob::step`] call, so the
+//! same code serves the CLI (one call with an unlimited budget), the desktop app (a
+//! background thread) and the web app (a time slice per frame, no threads). Results do
+//! not depend on how the work was sliced or on the thread count.
+
+use super::engine::{CHUNK, accumulate_range};
+use super::stats::{Welford, log_log_slope};
+use crate::error::{Error, Result};
+use web_time::Instant;
+
+/// Largest sample count a run accepts (per run and level).
+pub const MAX_SAMPLES: u64 = 1 << 32;
+
+/// Largest number of independent runs.
+pub const MAX_RUNS: u32 = 4096;
+
+/// The 2-D points one Monte Carlo sample uses, for one run.
+pub trait PointSource: Sync {
+    /// Point number `index` of the run in dimension `dim` (each dimension a 2-D point in
+    /// [0, 1)²).
+    fn point(&self, index: u64, dim: usize) -> [f64; 2];
+}
+
+/// A Monte Carlo estimator of E prepared for a scene: one sample's contribution from
+/// its points.
+pub trait SampleEstimator: Send + Sync {
+    /// How many 2-D points one sample consumes.
+    fn dims(&self) -> usize;
+    /// One sample's contribution f(x)/p(x) from points `u` (length [`Self::dims`]);
+    /// `None` when the sample's pdf is zero (a counted zero contribution).
+    fn sample(&self, u: &[[f64; 2]]) -> Option<f64>;
+}
+
+/// Most 2-D dimensions a sample may use.
+pub const MAX_DIMS: usize = 64;
+
+/// Accumulates samples `start..end` of one run of `est` with points `pts`.
+pub fn run_range(
+    acc: &mut Welford,
+    est: &dyn SampleEstimator,
+    pts: &dyn PointSource,
+    start: u64,
+    end: u64,
+) {
+    let dims = est.dims().min(MAX_DIMS);
+    let f = |i: u64| {
+        let mut buf = [[0.0; 2]; MAX_DIMS];
+        for (d, b) in buf.iter_mut().enumerate().take(dims) {
+            *b = pts.point(i, d);
+        }
+        est.sample(&buf[..dims])
+    };
+    accumulate_range(acc, start, end, &f);
+}
+
+/// One row of a convergence study: R independent runs of N samples each.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Row {
+    /// N, samples per run (quadrature: nodes).
+    pub samples: u64,
+    /// Mean over the runs of each run's estimate (W m⁻²).
+    pub mean: f64,
+    /// Root mean square over the runs of each run's standard error √(s²/N) (0 for quadrature).
+    pub std_error: f64,
+    /// √(mean over runs of (estimate − reference)²) (W m⁻²).
+    pub rmse: f64,
+    /// rmse / |reference| (rmse itself when the reference is 0).
+    pub rel_rmse: f64,
+    /// Non-finite sample values over all runs (must be 0).
+    pub nonfinite: u64,
+    /// Samples with zero pdf over all runs.
+    pub zero_pdf: u64,
+    /// Compute time of the row (all runs), seconds.
+    pub seconds: f64,
+}
+
+/// What a job computes.
+pub enum Work {
+    /// Monte Carlo: an estimator and a factory of point sources per (run, N).
+    MonteCarlo {
+        /// The estimator.
+        estimator: Box<dyn SampleEstimator>,
+        /// Builds the point source of run r for N samples.
+        points: Box<dyn Fn(u32, u64) -> Box<dyn PointSource> + Send + Sync>,
+    },
+    /// A deterministic rule: the estimate with (about) N nodes, and the node count used.
+    Deterministic(Box<dyn Fn(u64) -> (f64, u64) + Send + Sync>),
+}
+
+/// The sample counts of a study: N doubles from `min` up to `max` (and `max` itself
+/// ends the list when it is not on the doubling sequence).
+#[must_use]
+pub fn levels(min: u64, max: u64) -> Vec<u64> {
+    let mut v = Vec::new();
+    let mut n = min.max(1);
+    while n < max {
+        v.push(n);
+        n = n.saturating_mul(2);
+    }
+    v.push(max.max(min.max(1)));
+    v
+}
+
+/// A resumable convergence study.
+pub struct ConvergeJob {
+    work: Work,
+    reference: f64,
+    runs: u32,
+    levels: Vec<u64>,
+    level: usize,
+    run: u32,
+    next: u64,
+    acc: Welford,
+    points: Option<Box<dyn PointSource>>,
+    // per-level sums over runs
+    sum_mean: f64,
+    sum_sq_err: f64,
+    sum_se2: f64,
+    nonfinite: u64,
+    zero_pdf: u64,
+    seconds: f64,
+    rows: Vec<Row>,
+    done_samples: u64,
+    total_samples: u64,
+}
+
+impl ConvergeJob {
+    /// A study of `work` against `reference` at sample counts `levels`, with `runs`
+    /// independent runs per level.
+    ///
+    /// # Errors
+    /// `--runs: must be in 1..=4096`, `--samples: must be in 1..=2^32`.
+    pub fn new(work: Work, reference: f64, levels: Vec<u64>, runs: u32) -> Result<Self> {
+        if runs == 0 || runs > MAX_RUNS {
+            return Err(Error::invalid(
+                "--runs",
+                format!("must be in 1..={MAX_RUNS} (got {runs})"),
+            ));
+        }
+        if levels.is_empty() || levels.iter().any(|&n| n == 0 || n > MAX_SAMPLES) {
+            return Err(Error::invalid(
+                "--samples",
+                format!("must be in 1..={MAX_SAMPLES}"),
+            ));
+        }
+        let runs_here = if matches!(work, Work::Deterministic(_)) {
+            1
+        } else {
+            runs
+        };
+        let total_samples = levels.iter().sum::<u64>() * u64::from(runs_here);
+        Ok(Self {
+            work,
+            reference,
+            runs: runs_here,
+            levels,
+            level: 0,
+            run: 0,
+            next: 0,
+            acc: Welford::new(),
+            points: None,
+            sum_mean: 0.0,
+            sum_sq_err: 0.0,
+            sum_se2: 0.0,
+            nonfinite: 0,
+            zero_pdf: 0,
+            seconds: 0.0,
+            rows: Vec::new(),
+            done_samples: 0,
+            total_samples,
+        })
+    }
+
+    /// The analytic reference value.
+    #[must_use]
+    pub fn reference(&self) -> f64 {
+        self.reference
+    }
+
+    /// True when every level is done.
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        self.level >= self.levels.len()
+    }
+
+    /// Fraction of the total work done, in [0, 1].
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        if self.total_samples == 0 {
+            1.0
+        } else {
+            self.done_samples as f64 / self.total_samples as f64
+        }
+    }
+
+    /// The rows finished so far.
+    #[must_use]
+    pub fn rows(&self) -> &[Row] {
+        &self.rows
+    }
+
+    /// Does up to about `budget` samples of work (at least one chunk) and returns the
+    /// rows completed during this call.
+    pub fn step(&mut self, budget: u64) -> Vec<Row> {
+        let mut mark = Instant::now();
+        let mut tick = |seconds: &mut f64| {
+            *seconds += mark.elapsed().as_secs_f64();
+            mark = Instant::now();
+        };
+        let mut finished = Vec::new();
+        let mut left = budget.max(1);
+        while !self.is_done() && left > 0 {
+            let n = self.levels[self.level];
+            match &self.work {
+                Work::Deterministic(rule) => {
+                    let (value, nodes) = rule(n);
+                    let err = value - self.reference;
+                    self.sum_mean = value;
+                    self.sum_sq_err = err * err;
+                    self.done_samples += n;
+                    left = left.saturating_sub(n);
+                    tick(&mut self.seconds);
+                    finished.push(self.finish_level(nodes));
+                }
+                Work::MonteCarlo { estimator, points } => {
+                    if self.points.is_none() {
+                        self.points = Some(points(self.run, n));
+                    }
+                    let end = if left >= n - self.next {
+                        n
+                    } else {
+                        // stay chunk-aligned for the next call
+                        (self.next + left.div_ceil(CHUNK) * CHUNK).min(n)
+                    };
+                    if let Some(p) = &self.points {
+                        run_range(
+                            &mut self.acc,
+                            estimator.as_ref(),
+                            p.as_ref(),
+                            self.next,
+                            end,
+                        );
+                    }
+                    left = left.saturating_sub(end - self.next);
+                    self.done_samples += end - self.next;
+                    self.next = end;
+                    if self.next == n {
+                        let w = self.acc;
+                        let err = w.mean() - self.reference;
+                        self.sum_mean += w.mean();
+                        self.sum_sq_err += err * err;
+                        self.sum_se2 += w.std_error() * w.std_error();
+                        self.nonfinite += w.nonfinite();
+                        self.zero_pdf += w.zero_pdf();
+                        self.acc = Welford::new();
+                        self.points = None;
+                        self.next = 0;
+                        self.run += 1;
+                        if self.run == self.runs {
+                            tick(&mut self.seconds);
+                            finished.push(self.finish_level(n));
+                        }
+                    }
+                }
+            }
+        }
+        tick(&mut self.seconds);
+        finished
+    }
+
+    fn finish_level(&mut self, samples: u64) -> Row {
+        let r = f64::from(self.runs);
+        let rmse = (self.sum_sq_err / r).sqrt();
+        let row = Row {
+            samples,
+            mean: self.sum_mean / r,
+            std_error: (self.sum_se2 / r).sqrt(),
+            rmse,
+            rel_rmse: if self.reference == 0.0 {
+                rmse
+            } else {
+                rmse / self.reference.abs()
+            },
+            nonfinite: self.nonfinite,
+            zero_pdf: self.zero_pdf,
+            seconds: self.seconds,
+        };
+        self.rows.push(row);
+        self.level += 1;
+        self.run = 0;
+        self.sum_mean = 0.0;
+        self.sum_sq_err = 0.0;
+        self.sum_se2 = 0.0;
+        self.nonfinite = 0;
+        self.zero_pdf = 0;
+        self.seconds = 0.0;
+        row
+    }
+
+    /// The fitted log-log slope of RMSE against N over the finished rows.
+    #[must_use]
+    pub fn slope(&self) -> Option<f64> {
+        let pts: Vec<(f64, f64)> = self
+            .rows
+            .iter()
+            .map(|r| (r.samples as f64, r.rmse))
+            .collect();
+        log_log_slope(&pts)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A hash-based point source for tests (SplitMix64 of (seed, index, dim)).
+    struct Hashed(u64);
+    fn mix(mut z: u64) -> u64 {
+        z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    impl PointSource for Hashed {
+        fn point(&self, index: u64, dim: usize) -> [f64; 2] {
+            let h = mix(self.0 ^ mix(index ^ mix(dim as u64)));
+            let a = (h >> 11) as f64 / (1u64 << 53) as f64;
+            let b = (mix(h) >> 11) as f64 / (1u64 << 53) as f64;
+            [a, b]
+        }
+    }
+    /// Estimates ∫∫ (u + v) du dv = 1.
+    struct Linear;
+    impl SampleEstimator for Linear {
+        fn dims(&self) -> usize {
+            1
+        }
+        fn sample(&self, u: &[[f64; 2]]) -> Option<f64> {
+            Some(u[0][0] + u[0][1])
+        }
+    }
+    fn job() -> ConvergeJob {
+        ConvergeJob::new(
+            Work::MonteCarlo {
+                estimator: Box::new(Linear),
+                points: Box::new(|run, _n| Box::new(Hashed(u64::from(run) * 7 + 1))),
+            },
+            1.0,
+            levels(1, 1 << 14),
+            16,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn slicing_does_not_change_the_bits_and_rmse_falls_like_root_n() {
+        let mut whole = job();
+        whole.step(u64::MAX);
+        assert!(whole.is_done(), "done in one step");
+        let mut sliced = job();
+        let mut calls = 0;
+        while !sliced.is_done() {
+            sliced.step(3000);
+            calls += 1;
+        }
+        assert!(calls > 10, "work was sliced ({calls} calls)");
+        assert_eq!(whole.rows().len(), 15, "levels 1..2^14");
+        for (a, b) in whole.rows().iter().zip(sliced.rows()) {
+            assert_eq!(
+                a.mean.to_bits(),
+                b.mean.to_bits(),
+                "mean at N = {}",
+                a.samples
+            );
+            assert_eq!(
+                a.rmse.to_bits(),
+                b.rmse.to_bits(),
+                "rmse at N = {}",
+                a.samples
+            );
+        }
+        // Var(u + v) = 1/6, so the RMSE at N is √(1/(6N)); the fitted slope is about −½.
+        let slope = whole.slope().unwrap();
+        assert!((-0.6..-0.4).contains(&slope), "slope {slope}");
+        let last = whole.rows()[14];
+        let expected = (1.0 / (6.0 * last.samples as f64)).sqrt();
+        assert!(
+            (last.std_error / expected - 1.0).abs() < 0.05,
+            "std error {} vs {expected}",
+            last.std_error
+        );
+        assert!(
+            (whole.progress() - 1.0).abs() < 1e-12,
+            "progress 1 at the end"
+        );
+    }
+
+    #[test]
+    fn bad_runs_and_samples_are_errors() {
+        let bad = ConvergeJob::new(
+            Work::Deterministic(Box::new(|n| (0.0, n))),
+            1.0,
+            levels(1, 8),
+            0,
+        );
+        assert_eq!(
+            bad.err().map(|e| e.field().to_string()).as_deref(),
+            Some("--runs"),
+            "runs"
+        );
+        assert_eq!(levels(1, 5), vec![1, 2, 4, 5], "levels end at max");
+        assert_eq!(levels(4, 4), vec![4], "single level");
+    }
+}
