@@ -311,6 +311,97 @@ impl ConvergeJob {
     }
 }
 
+/// One row of the speed-vs-accuracy table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompareRow {
+    /// Mean of the runs' estimates (W m⁻²).
+    pub mean: f64,
+    /// RMSE of the runs' estimates against the reference (W m⁻²).
+    pub rmse: f64,
+    /// Variance of one sample's contribution (mean over runs of s²); for a deterministic
+    /// rule the equivalent N·error², so that it compares with Monte Carlo at the same N.
+    pub variance_per_sample: f64,
+    /// Compute time per sample (wall clock over the pool), nanoseconds.
+    pub ns_per_sample: f64,
+    /// 1 / (variance per sample × seconds per sample): higher is better.
+    pub efficiency: f64,
+    /// Estimated milliseconds to reach a relative standard error of 1e-3,
+    /// (s² / (1e-3·E)²) samples × time per sample; for a deterministic rule the measured
+    /// time of the first node count (N = 2·4ᵏ) with relative error ≤ 1e-3. `None` when it
+    /// cannot get there: a biased estimator whose measured bias exceeds 1e-3·E, or a rule
+    /// that does not reach it by 2·4¹¹ nodes.
+    pub ms_to_rel_1e3: Option<f64>,
+    /// Non-finite samples seen (must be 0).
+    pub nonfinite: u64,
+}
+
+/// Runs `work` for `runs` runs of `samples` samples and measures the speed-vs-accuracy
+/// figures against `reference`.
+///
+/// # Errors
+/// As [`ConvergeJob::new`].
+pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Result<CompareRow> {
+    let scale = if reference == 0.0 { 1.0 } else { reference.abs() };
+    let target = 1e-3 * scale;
+    if let Work::Deterministic(rule) = &work {
+        let t0 = Instant::now();
+        let (value, nodes) = rule(samples);
+        let secs = t0.elapsed().as_secs_f64();
+        let err = value - reference;
+        let ns = secs * 1e9 / nodes.max(1) as f64;
+        let var = nodes as f64 * err * err;
+        let mut ms = None;
+        let mut n = 2;
+        while n <= 2 << 22 {
+            let t = Instant::now();
+            let (v, _) = rule(n);
+            if (v - reference).abs() <= target {
+                ms = Some(t.elapsed().as_secs_f64() * 1e3);
+                break;
+            }
+            n *= 4;
+        }
+        return Ok(CompareRow {
+            mean: value,
+            rmse: err.abs(),
+            variance_per_sample: var,
+            ns_per_sample: ns,
+            efficiency: efficiency(var, ns),
+            ms_to_rel_1e3: ms,
+            nonfinite: 0,
+        });
+    }
+    let mut job = ConvergeJob::new(work, reference, vec![samples], runs)?;
+    let mut var_sum = 0.0;
+    // Variance per sample: from the row's standard error, s² = N·se².
+    job.step(u64::MAX);
+    let row = job.rows()[0];
+    var_sum += row.std_error * row.std_error * samples as f64;
+    let ns = row.seconds * 1e9 / (samples as f64 * f64::from(runs));
+    let se_of_mean = row.std_error / f64::from(runs).sqrt();
+    let bias = (row.mean - reference).abs();
+    let ms = if bias > target + 4.0 * se_of_mean {
+        None
+    } else {
+        Some(var_sum / (target * target) * ns * 1e-6)
+    };
+    Ok(CompareRow {
+        mean: row.mean,
+        rmse: row.rmse,
+        variance_per_sample: var_sum,
+        ns_per_sample: ns,
+        efficiency: efficiency(var_sum, ns),
+        ms_to_rel_1e3: ms,
+        nonfinite: row.nonfinite,
+    })
+}
+
+/// 1 / (variance × seconds per sample); +∞ is reported as `f64::MAX` so it stays printable.
+fn efficiency(var: f64, ns: f64) -> f64 {
+    let e = 1.0 / (var * ns * 1e-9);
+    if e.is_finite() { e } else { f64::MAX }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
