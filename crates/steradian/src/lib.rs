@@ -37,6 +37,7 @@ pub mod naive;
 pub mod patch;
 pub mod plane_angle;
 pub mod radiometry;
+pub mod sampling;
 pub mod scene;
 pub mod solid_angle;
 

@@ -1,0 +1,404 @@
+//! Uniform area sampling of emitter surfaces.
+//!
+//! Each sampler returns an [`AreaSample`]: a point, the unit normal there and the area
+//! pdf 1/A, in (length unit)⁻². [`AreaSample::solid_angle_pdf`] converts it to a pdf per
+//! steradian seen from a receiver point; the irradiance estimator of a uniform
+//! emitter of radiance L is then L cosθᵢ cosθₒ / (R² pdf_A).
+
+use super::warps::{
+    invert_concentric_disk, invert_uniform_sphere, one_minus_z, sample_concentric_disk,
+    sample_uniform_sphere,
+};
+use super::{Frame, area_to_solid_angle_pdf};
+use crate::error::{Error, Result, finite_vec};
+use crate::geometry::{Disk, Polygon, Rectangle, Sphere, Triangle};
+use glam::{DVec2, DVec3};
+use std::f64::consts::TAU;
+
+/// A point sampled on a surface, with its unit normal and the area pdf.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AreaSample {
+    /// The point on the surface.
+    pub point: DVec3,
+    /// The unit surface normal at `point` (the shape's right-hand / `normal` direction;
+    /// outward for spheres).
+    pub normal: DVec3,
+    /// The pdf with respect to area, (length unit)⁻².
+    pub pdf: f64,
+}
+
+impl AreaSample {
+    /// The pdf per steradian of this sample seen from `p`,
+    /// pdf_ω = pdf_A · R² / |cosθₒ| (see [`area_to_solid_angle_pdf`]; +∞ edge-on).
+    #[must_use]
+    pub fn solid_angle_pdf(&self, p: DVec3) -> f64 {
+        area_to_solid_angle_pdf(self.pdf, p, self.point, self.normal)
+    }
+
+    /// The geometry term of the area estimator seen from a one-sided receiver at `p`
+    /// with unit normal `n`, for a two-sided emitter: G = max(0, cosθᵢ) |cosθₒ| / R²,
+    /// where cosθᵢ = n·ω, cosθₒ = normal·ω, ω = (point − p)/R. 0 when R = 0.
+    #[must_use]
+    pub fn geometry_term(&self, p: DVec3, n: DVec3) -> f64 {
+        let d = self.point - p;
+        let r2 = d.length_squared();
+        if r2 == 0.0 {
+            return 0.0;
+        }
+        let ci = n.dot(d).max(0.0);
+        let co = self.normal.dot(d).abs();
+        ci * co / (r2 * r2)
+    }
+}
+
+/// Uniform point on a triangle by the square-root map: barycentrics
+/// b₀ = 1 − √u₀, b₁ = u₁√u₀, b₂ = 1 − b₀ − b₁; pdf = 1/A.
+///
+/// ```
+/// use steradian::{geometry::Triangle, sampling::area::sample_triangle, DVec3};
+/// let t = Triangle::new([DVec3::ZERO, DVec3::X, DVec3::Y]).unwrap();
+/// let s = sample_triangle([0.0, 0.3], &t);
+/// assert_eq!(s.point, DVec3::ZERO);
+/// assert_eq!(s.pdf, 2.0);
+/// ```
+#[must_use]
+pub fn sample_triangle(u: [f64; 2], tri: &Triangle) -> AreaSample {
+    let [a, b, c] = tri.vertices();
+    let su = u[0].max(0.0).sqrt();
+    let b1 = u[1] * su;
+    let b2 = su - b1; // = (1 − u₁)√u₀
+    AreaSample {
+        point: a + b1 * (b - a) + b2 * (c - a),
+        normal: tri.normal(),
+        pdf: 1.0 / tri.area(),
+    }
+}
+
+/// The area pdf of [`sample_triangle`]: 1/A on the triangle (not checked: any point).
+#[must_use]
+pub fn triangle_pdf(tri: &Triangle) -> f64 {
+    1.0 / tri.area()
+}
+
+/// Barycentrics (b₁, b₂) of the projection of x onto the plane of (a, b, c).
+fn barycentric(a: DVec3, b: DVec3, c: DVec3, x: DVec3) -> (f64, f64) {
+    let e1 = b - a;
+    let e2 = c - a;
+    let d = x - a;
+    let n = e1.cross(e2);
+    let nn = n.length_squared();
+    (d.cross(e2).dot(n) / nn, e1.cross(d).dot(n) / nn)
+}
+
+/// Inverse of [`sample_triangle`]: √u₀ = b₁ + b₂, u₁ = b₁/(b₁ + b₂), from the
+/// barycentrics of the projection of `x` onto the triangle's plane; `None` outside.
+#[must_use]
+pub fn invert_triangle(x: DVec3, tri: &Triangle) -> Option<[f64; 2]> {
+    let [a, b, c] = tri.vertices();
+    let (b1, b2) = barycentric(a, b, c, x);
+    let tol = 1e-12;
+    if !(b1 >= -tol && b2 >= -tol && b1 + b2 <= 1.0 + tol) {
+        return None;
+    }
+    let s = (b1 + b2).clamp(0.0, 1.0);
+    let u1 = if s > 0.0 {
+        (b1.max(0.0) / s).min(1.0)
+    } else {
+        0.0
+    };
+    Some([s * s, u1])
+}
+
+/// Uniform point on a rectangle: corner + u₀e₁ + u₁e₂; pdf = 1/(|e₁||e₂|).
+///
+/// ```
+/// use steradian::{geometry::Rectangle, sampling::area::sample_rectangle, DVec3};
+/// let r = Rectangle::new(DVec3::ZERO, [2.0 * DVec3::X, DVec3::Y]).unwrap();
+/// let s = sample_rectangle([0.5, 0.5], &r);
+/// assert_eq!(s.point, DVec3::new(1.0, 0.5, 0.0));
+/// assert_eq!(s.pdf, 0.5);
+/// ```
+#[must_use]
+pub fn sample_rectangle(u: [f64; 2], rect: &Rectangle) -> AreaSample {
+    let [e1, e2] = rect.edges();
+    AreaSample {
+        point: rect.corner() + u[0] * e1 + u[1] * e2,
+        normal: rect.normal(),
+        pdf: 1.0 / rect.area(),
+    }
+}
+
+/// The area pdf of [`sample_rectangle`], 1/A.
+#[must_use]
+pub fn rectangle_pdf(rect: &Rectangle) -> f64 {
+    1.0 / rect.area()
+}
+
+/// Inverse of [`sample_rectangle`]: uₖ = (x − corner)·eₖ/|eₖ|²; `None` outside.
+#[must_use]
+pub fn invert_rectangle(x: DVec3, rect: &Rectangle) -> Option<[f64; 2]> {
+    let [e1, e2] = rect.edges();
+    let d = x - rect.corner();
+    let u = [
+        d.dot(e1) / e1.length_squared(),
+        d.dot(e2) / e2.length_squared(),
+    ];
+    let tol = 1e-12;
+    if u.iter().all(|v| (-tol..=1.0 + tol).contains(v)) {
+        Some([u[0].clamp(0.0, 1.0), u[1].clamp(0.0, 1.0)])
+    } else {
+        None
+    }
+}
+
+/// Uniform point on a disk by the concentric map, in the frame of the disk's normal;
+/// pdf = 1/(πR²).
+///
+/// ```
+/// use steradian::{geometry::Disk, sampling::area::sample_disk, DVec3};
+/// let d = Disk::new(DVec3::Z, DVec3::Z, 2.0).unwrap();
+/// let s = sample_disk([0.5, 0.5], &d);
+/// assert_eq!(s.point, DVec3::Z);
+/// assert!((s.pdf - 0.25 / std::f64::consts::PI).abs() < 1e-17);
+/// ```
+#[must_use]
+pub fn sample_disk(u: [f64; 2], disk: &Disk) -> AreaSample {
+    let f = Frame::from_unit_normal(disk.normal());
+    let p = sample_concentric_disk(u) * disk.radius();
+    AreaSample {
+        point: disk.center() + p.x * f.t + p.y * f.b,
+        normal: disk.normal(),
+        pdf: 1.0 / disk.area(),
+    }
+}
+
+/// The area pdf of [`sample_disk`], 1/(πR²).
+#[must_use]
+pub fn disk_pdf(disk: &Disk) -> f64 {
+    1.0 / disk.area()
+}
+
+/// Inverse of [`sample_disk`] for a point on (or projected onto) the disk's plane;
+/// `None` outside the disk.
+#[must_use]
+pub fn invert_disk(x: DVec3, disk: &Disk) -> Option<[f64; 2]> {
+    let f = Frame::from_unit_normal(disk.normal());
+    let d = x - disk.center();
+    invert_concentric_disk(DVec2::new(d.dot(f.t), d.dot(f.b)) / disk.radius())
+}
+
+/// A convex polygon fanned from vertex 0 into triangles (v₀, vₖ, vₖ₊₁), with a CDF
+/// over their areas, for uniform area sampling; pdf = 1/A.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PolygonAreaSampler {
+    vertices: Vec<DVec3>,
+    normal: DVec3,
+    /// Cumulative area fractions, one per fan triangle; the last is 1.
+    cdf: Vec<f64>,
+    area: f64,
+}
+
+impl PolygonAreaSampler {
+    /// The sampler of a validated polygon (the fan of a convex polygon covers it
+    /// exactly; zero-area fan triangles from collinear vertices get weight 0).
+    #[must_use]
+    pub fn new(poly: &Polygon) -> Self {
+        let v = poly.vertices().to_vec();
+        let areas: Vec<f64> = (1..v.len() - 1)
+            .map(|k| 0.5 * (v[k] - v[0]).cross(v[k + 1] - v[0]).length())
+            .collect();
+        let total: f64 = areas.iter().sum();
+        let mut acc = 0.0;
+        let mut cdf: Vec<f64> = areas
+            .iter()
+            .map(|a| {
+                acc += a;
+                acc / total
+            })
+            .collect();
+        if let Some(last) = cdf.last_mut() {
+            *last = 1.0;
+        }
+        Self {
+            vertices: v,
+            normal: poly.normal(),
+            cdf,
+            area: total,
+        }
+    }
+
+    /// The area A (sum of the fan triangles).
+    #[must_use]
+    pub fn area(&self) -> f64 {
+        self.area
+    }
+
+    /// Uniform point: u₀ picks fan triangle k by the area CDF and is rescaled to
+    /// [0, 1) within it; then the square-root map of [`sample_triangle`]. pdf = 1/A.
+    #[must_use]
+    pub fn sample(&self, u: [f64; 2]) -> AreaSample {
+        let (k, u0) = pick(&self.cdf, u[0]);
+        let v = &self.vertices;
+        let (a, b, c) = (v[0], v[k + 1], v[k + 2]);
+        let su = u0.max(0.0).sqrt();
+        let b1 = u[1] * su;
+        let b2 = su - b1;
+        AreaSample {
+            point: a + b1 * (b - a) + b2 * (c - a),
+            normal: self.normal,
+            pdf: 1.0 / self.area,
+        }
+    }
+
+    /// The area pdf, 1/A.
+    #[must_use]
+    pub fn pdf(&self) -> f64 {
+        1.0 / self.area
+    }
+
+    /// Inverse of [`PolygonAreaSampler::sample`]; `None` outside the polygon.
+    #[must_use]
+    pub fn invert(&self, x: DVec3) -> Option<[f64; 2]> {
+        let v = &self.vertices;
+        let tol = 1e-12;
+        for k in 0..self.cdf.len() {
+            let lo = if k == 0 { 0.0 } else { self.cdf[k - 1] };
+            let w = self.cdf[k] - lo;
+            if w <= 0.0 {
+                continue;
+            }
+            let (b1, b2) = barycentric(v[0], v[k + 1], v[k + 2], x);
+            if b1 >= -tol && b2 >= -tol && b1 + b2 <= 1.0 + tol {
+                let s = (b1 + b2).clamp(0.0, 1.0);
+                let u1 = if s > 0.0 {
+                    (b1.max(0.0) / s).min(1.0)
+                } else {
+                    0.0
+                };
+                return Some([lo + w * s * s, u1]);
+            }
+        }
+        None
+    }
+}
+
+/// Picks the bin k with cdf[k−1] ≤ u < cdf[k] and returns it with u rescaled to
+/// [0, 1) inside the bin (bins of zero width are never picked).
+pub(crate) fn pick(cdf: &[f64], u: f64) -> (usize, f64) {
+    let k = cdf.partition_point(|&c| c <= u).min(cdf.len() - 1);
+    let lo = if k == 0 { 0.0 } else { cdf[k - 1] };
+    let w = cdf[k] - lo;
+    let t = if w > 0.0 {
+        ((u - lo) / w).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (k, t)
+}
+
+/// Uniform point on the whole surface of a sphere; outward normal; pdf = 1/(4πR²).
+///
+/// ```
+/// use steradian::{geometry::Sphere, sampling::area::sample_sphere, DVec3};
+/// let s = sample_sphere([0.0, 0.0], &Sphere::new(DVec3::ZERO, 2.0).unwrap());
+/// assert_eq!(s.point, DVec3::new(0.0, 0.0, 2.0));
+/// ```
+#[must_use]
+pub fn sample_sphere(u: [f64; 2], sphere: &Sphere) -> AreaSample {
+    let d = sample_uniform_sphere(u).dir;
+    AreaSample {
+        point: sphere.center() + sphere.radius() * d,
+        normal: d,
+        pdf: 1.0 / sphere.area(),
+    }
+}
+
+/// The area pdf of [`sample_sphere`], 1/(4πR²).
+#[must_use]
+pub fn sphere_pdf(sphere: &Sphere) -> f64 {
+    1.0 / sphere.area()
+}
+
+/// Inverse of [`sample_sphere`], from the direction of x − centre.
+#[must_use]
+pub fn invert_sphere(x: DVec3, sphere: &Sphere) -> Option<[f64; 2]> {
+    let d = (x - sphere.center()).try_normalize()?;
+    invert_uniform_sphere(d)
+}
+
+/// Uniform area sampling of the cap of a sphere visible from an outside point P:
+/// the points x with (x − c)·(P − c) ≥ R², a cap about w = (P − c)/d of height
+/// R(1 − R/d) and area A = 2πR²(1 − R/d). By Archimedes, a uniform height gives a
+/// uniform area point: 1 − cosβ = u₀(1 − R/d) with β the angle from w at the centre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphereCapSampler {
+    center: DVec3,
+    radius: f64,
+    frame: Frame,
+    /// 1 − R/d, in (0, 1).
+    one_minus_cos: f64,
+}
+
+impl SphereCapSampler {
+    /// The visible cap of `sphere` seen from `p`.
+    ///
+    /// # Errors
+    /// `point: must be finite`, `point: inside the sphere` (d ≤ R).
+    pub fn new(p: DVec3, sphere: &Sphere) -> Result<Self> {
+        finite_vec("point", p)?;
+        let w = p - sphere.center();
+        let d = w.length();
+        if !(d > sphere.radius()) {
+            return Err(Error::invalid("point", "inside the sphere"));
+        }
+        Ok(Self {
+            center: sphere.center(),
+            radius: sphere.radius(),
+            frame: Frame::from_unit_normal(w / d),
+            one_minus_cos: (d - sphere.radius()) / d,
+        })
+    }
+
+    /// The cap area 2πR²(1 − R/d).
+    #[must_use]
+    pub fn area(&self) -> f64 {
+        TAU * self.radius * self.radius * self.one_minus_cos
+    }
+
+    /// A uniform point on the visible cap, outward normal, pdf = 1/A.
+    #[must_use]
+    pub fn sample(&self, u: [f64; 2]) -> AreaSample {
+        let omc = u[0] * self.one_minus_cos;
+        let z = 1.0 - omc;
+        let r = (omc * (2.0 - omc)).max(0.0).sqrt();
+        let (s, c) = (TAU * u[1]).sin_cos();
+        let n = self.frame.to_world(DVec3::new(r * c, r * s, z));
+        AreaSample {
+            point: self.center + self.radius * n,
+            normal: n,
+            pdf: 1.0 / self.area(),
+        }
+    }
+
+    /// The area pdf: 1/A on the visible cap, 0 on the hidden part.
+    #[must_use]
+    pub fn pdf(&self, x: DVec3) -> f64 {
+        match (x - self.center).try_normalize() {
+            Some(n) if one_minus_z(self.frame.to_local(n)) <= self.one_minus_cos => {
+                1.0 / self.area()
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Inverse of [`SphereCapSampler::sample`]; `None` outside the visible cap.
+    #[must_use]
+    pub fn invert(&self, x: DVec3) -> Option<[f64; 2]> {
+        let n = self.frame.to_local((x - self.center).try_normalize()?);
+        let u0 = one_minus_z(n) / self.one_minus_cos;
+        if !(u0 <= 1.0 + 1e-12) {
+            return None;
+        }
+        Some([u0.min(1.0), super::warps::azimuth_fraction(n.x, n.y)])
+    }
+}
