@@ -171,12 +171,12 @@ impl PreparedScene {
     /// Prepares `scene` for rays from its receiver point.
     #[must_use]
     pub fn new(scene: &Scene) -> Self {
-        let p = scene.receiver.point();
+        let p = scene.receiver().point();
         Self {
-            receiver: scene.receiver,
-            sky: scene.sky,
+            receiver: *scene.receiver(),
+            sky: scene.sky().copied(),
             emitters: scene
-                .emitters
+                .emitters()
                 .iter()
                 .map(|e| PreparedEmitter::new(p, e))
                 .collect(),

@@ -341,7 +341,11 @@ pub struct CompareRow {
 /// # Errors
 /// As [`ConvergeJob::new`].
 pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Result<CompareRow> {
-    let scale = if reference == 0.0 { 1.0 } else { reference.abs() };
+    let scale = if reference == 0.0 {
+        1.0
+    } else {
+        reference.abs()
+    };
     let target = 1e-3 * scale;
     if let Work::Deterministic(rule) = &work {
         let t0 = Instant::now();
