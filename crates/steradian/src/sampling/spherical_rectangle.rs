@@ -1,1 +1,213 @@
-//! (in progress)
+//! Uniform solid-angle sampling of a rectangle seen from a point, by the
+//! area-preserving parametrization of Ureña, Fajardo and King 2013 ("An
+//! area-preserving parametrization for spherical rectangles", EGSR).
+//!
+//! In the rectangle's frame (x along e₁, y along e₂, z towards P's side flipped so
+//! that the rectangle lies in the plane z = z₀ < 0), the rectangle spans
+//! [x₀, x₁] × [y₀, y₁]. u₀ fixes the abscissa x_u such that the sub-rectangle
+//! [x₀, x_u] × [y₀, y₁] has solid angle u₀Ω; u₁ is then uniform in
+//! h = y/√(x_u² + z₀² + y²) between its values at y₀ and y₁.
+//!
+//! Robustness beyond the paper (and pbrt-v4, which falls back to area sampling below
+//! Ω = 1e-3 sr and so biases thin lights): the corner angles are taken with atan2
+//! ([`angle_between`]), never acos, and the solid angle Ω — used both for the pdf and
+//! as the span of the sub-rectangle angle — is Van Oosterom–Strackee's of the two
+//! halves, accurate for tiny and thin rectangles; x_u and y_v are clamped to the
+//! rectangle so that no sample leaves it and none is a NaN.
+
+use super::{DirectionSample, triangle_solid_angle};
+use crate::error::{Error, Result, finite_vec};
+use crate::geometry::Rectangle;
+use crate::math::{angle_between, safe_sqrt};
+use glam::DVec3;
+use std::f64::consts::TAU;
+
+/// The constants of one (rectangle, receiver point) pair, computed once by
+/// [`SphericalRectangle::new`]; a sample then costs one sin/cos pair and three
+/// square roots.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphericalRectangle {
+    o: DVec3,
+    x: DVec3,
+    y: DVec3,
+    z: DVec3,
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    z0: f64,
+    z0sq: f64,
+    b0: f64,
+    b1: f64,
+    /// g₂ + g₃, the fixed corner angles.
+    k: f64,
+    n0: DVec3,
+    solid_angle: f64,
+}
+
+impl SphericalRectangle {
+    /// The spherical rectangle of `rect` seen from `p`.
+    ///
+    /// # Errors
+    /// `point: must be finite`; `point: in the plane of the rectangle (zero solid angle)`.
+    ///
+    /// ```
+    /// use steradian::{geometry::Rectangle, sampling::spherical_rectangle::SphericalRectangle, DVec3};
+    /// // Unit square centred 1 above P: Ω = 4 asin(1/5).
+    /// let r = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::X, DVec3::Y]).unwrap();
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &r).unwrap();
+    /// assert!((s.solid_angle() - 4.0 * 0.2f64.asin()).abs() < 1e-15);
+    /// ```
+    pub fn new(p: DVec3, rect: &Rectangle) -> Result<Self> {
+        finite_vec("point", p)?;
+        let [e1, e2] = rect.edges();
+        let (exl, eyl) = (e1.length(), e2.length());
+        let x = e1 / exl;
+        let y = (e2 - e2.dot(x) * x).normalize();
+        let mut z = x.cross(y);
+        let d = rect.corner() - p;
+        let mut z0 = d.dot(z);
+        if z0 > 0.0 {
+            z = -z;
+            z0 = -z0;
+        }
+        let (x0, y0) = (d.dot(x), d.dot(y));
+        let (x1, y1) = (x0 + exl, y0 + eyl);
+        let v00 = DVec3::new(x0, y0, z0);
+        let v01 = DVec3::new(x0, y1, z0);
+        let v10 = DVec3::new(x1, y0, z0);
+        let v11 = DVec3::new(x1, y1, z0);
+        let omega = triangle_solid_angle(v00, v10, v11) + triangle_solid_angle(v00, v11, v01);
+        if !(omega > 0.0 && omega.is_finite() && z0 < 0.0) {
+            return Err(Error::invalid(
+                "point",
+                "in the plane of the rectangle (zero solid angle)",
+            ));
+        }
+        let n0 = v00.cross(v10).normalize();
+        let n2 = v11.cross(v01).normalize();
+        let n3 = v01.cross(v00).normalize();
+        let g2 = angle_between(-n2, n3);
+        let g3 = angle_between(-n3, n0);
+        Ok(Self {
+            o: p,
+            x,
+            y,
+            z,
+            x0,
+            x1,
+            y0,
+            y1,
+            z0,
+            z0sq: z0 * z0,
+            b0: n0.z,
+            b1: n2.z,
+            k: g2 + g3,
+            n0,
+            solid_angle: omega,
+        })
+    }
+
+    /// The solid angle Ω in sr.
+    #[must_use]
+    pub fn solid_angle(&self) -> f64 {
+        self.solid_angle
+    }
+
+    /// The point on the rectangle for u (Ureña et al. 2013, Algorithm 1); uniform in
+    /// solid angle with pdf 1/Ω sr⁻¹.
+    #[must_use]
+    pub fn sample_point(&self, u: [f64; 2]) -> DVec3 {
+        let au = u[0] * self.solid_angle - self.k;
+        let (sa, ca) = au.sin_cos();
+        let fu = (ca * self.b0 - self.b1) / sa;
+        let cu = (1.0 / fu.hypot(self.b0)).copysign(fu);
+        let cu = if cu.is_finite() {
+            cu.clamp(-1.0 + 1e-16, 1.0 - 1e-16)
+        } else {
+            0.0
+        };
+        let xu = (-(cu * self.z0) / safe_sqrt(1.0 - cu * cu)).clamp(self.x0, self.x1);
+        let dd2 = xu * xu + self.z0sq;
+        let h0 = self.y0 / (dd2 + self.y0 * self.y0).sqrt();
+        let h1 = self.y1 / (dd2 + self.y1 * self.y1).sqrt();
+        let hv = h0 + u[1] * (h1 - h0);
+        let hv2 = hv * hv;
+        let yv = if hv2 < 1.0 {
+            (hv * dd2.sqrt() / ((1.0 - hv) * (1.0 + hv)).sqrt()).clamp(self.y0, self.y1)
+        } else {
+            self.y1
+        };
+        self.o + xu * self.x + yv * self.y + self.z0 * self.z
+    }
+
+    /// The sampled direction and its pdf 1/Ω.
+    #[must_use]
+    pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
+        DirectionSample {
+            dir: (self.sample_point(u) - self.o).normalize(),
+            pdf: 1.0 / self.solid_angle,
+        }
+    }
+
+    /// Local (x, y) where the ray from P along `dir` meets the rectangle's plane, if it
+    /// does (in front of P).
+    fn hit(&self, dir: DVec3) -> Option<(f64, f64)> {
+        let dz = dir.dot(self.z);
+        if !(dz < 0.0) {
+            return None;
+        }
+        let t = self.z0 / dz;
+        Some((t * dir.dot(self.x), t * dir.dot(self.y)))
+    }
+
+    /// Whether the ray from P along `dir` hits the rectangle (bounds within 1e-12 of
+    /// the rectangle's size).
+    #[must_use]
+    pub fn contains(&self, dir: DVec3) -> bool {
+        let tol = 1e-12 * (self.x1 - self.x0).max(self.y1 - self.y0);
+        self.hit(dir).is_some_and(|(x, y)| {
+            x >= self.x0 - tol && x <= self.x1 + tol && y >= self.y0 - tol && y <= self.y1 + tol
+        })
+    }
+
+    /// The pdf: 1/Ω for directions towards the rectangle, else 0.
+    #[must_use]
+    pub fn pdf(&self, dir: DVec3) -> f64 {
+        if self.contains(dir) {
+            1.0 / self.solid_angle
+        } else {
+            0.0
+        }
+    }
+
+    /// The u that [`SphericalRectangle::sample`] maps to `dir`; `None` when the ray
+    /// misses the rectangle. u₀ is the sub-rectangle's angle sum g₀′ + g₁′ + g₂ + g₃ − 2π
+    /// over Ω, u₁ = (h − h₀)/(h₁ − h₀).
+    #[must_use]
+    pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
+        if !self.contains(dir) {
+            return None;
+        }
+        let (xu, yv) = self.hit(dir)?;
+        let xu = xu.clamp(self.x0, self.x1);
+        let yv = yv.clamp(self.y0, self.y1);
+        let v10 = DVec3::new(xu, self.y0, self.z0);
+        let v11 = DVec3::new(xu, self.y1, self.z0);
+        let v01 = DVec3::new(self.x0, self.y1, self.z0);
+        let n1 = v10.cross(v11).normalize_or_zero();
+        let n2 = v11.cross(v01).normalize_or_zero();
+        let au = angle_between(-self.n0, n1) + angle_between(-n1, n2) - TAU;
+        let u0 = ((au + self.k) / self.solid_angle).clamp(0.0, 1.0);
+        let dd2 = xu * xu + self.z0sq;
+        let h0 = self.y0 / (dd2 + self.y0 * self.y0).sqrt();
+        let h1 = self.y1 / (dd2 + self.y1 * self.y1).sqrt();
+        let hv = yv / (dd2 + yv * yv).sqrt();
+        let u1 = if h1 > h0 {
+            ((hv - h0) / (h1 - h0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Some([u0, u1])
+    }
+}

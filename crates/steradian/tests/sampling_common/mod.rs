@@ -255,7 +255,7 @@ pub fn u_grid(k: usize) -> Vec<[f64; 2]> {
     for i in 0..k {
         for j in 0..k {
             v.push([
-                0.01 + 0.98 * (i as f64 + 0.5) / k as f64,
+                0.01 + 0.98 * (i as f64 + 0.43) / k as f64,
                 0.01 + 0.98 * (j as f64 + 0.37) / k as f64,
             ]);
         }
