@@ -2,7 +2,9 @@
 //! emitters' area, and by product quadrature; their statistics and their runs.
 
 pub mod engine;
+pub mod estimators;
 pub mod prepared;
 pub mod quadrature;
 pub mod runs;
 pub mod stats;
+pub mod study;

@@ -76,6 +76,9 @@ pub struct Row {
     pub seconds: f64,
 }
 
+/// Builds the point source of run r for N samples.
+pub type PointFactory = Box<dyn Fn(u32, u64) -> Result<Box<dyn PointSource>> + Send + Sync>;
+
 /// What a job computes.
 pub enum Work {
     /// Monte Carlo: an estimator and a factory of point sources per (run, N).
@@ -83,7 +86,7 @@ pub enum Work {
         /// The estimator.
         estimator: Box<dyn SampleEstimator>,
         /// Builds the point source of run r for N samples.
-        points: Box<dyn Fn(u32, u64) -> Box<dyn PointSource> + Send + Sync>,
+        points: PointFactory,
     },
     /// A deterministic rule: the estimate with (about) N nodes, and the node count used.
     Deterministic(Box<dyn Fn(u64) -> (f64, u64) + Send + Sync>),
@@ -203,7 +206,10 @@ impl ConvergeJob {
 
     /// Does up to about `budget` samples of work (at least one chunk) and returns the
     /// rows completed during this call.
-    pub fn step(&mut self, budget: u64) -> Vec<Row> {
+    ///
+    /// # Errors
+    /// When a point set cannot be built for a run (e.g. too many samples for it).
+    pub fn step(&mut self, budget: u64) -> Result<Vec<Row>> {
         let mut mark = Instant::now();
         let mut tick = |seconds: &mut f64| {
             *seconds += mark.elapsed().as_secs_f64();
@@ -226,7 +232,7 @@ impl ConvergeJob {
                 }
                 Work::MonteCarlo { estimator, points } => {
                     if self.points.is_none() {
-                        self.points = Some(points(self.run, n));
+                        self.points = Some(points(self.run, n)?);
                     }
                     let end = if left >= n - self.next {
                         n
@@ -267,7 +273,7 @@ impl ConvergeJob {
             }
         }
         tick(&mut self.seconds);
-        finished
+        Ok(finished)
     }
 
     fn finish_level(&mut self, samples: u64) -> Row {
@@ -378,8 +384,12 @@ pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Resul
     let mut job = ConvergeJob::new(work, reference, vec![samples], runs)?;
     let mut var_sum = 0.0;
     // Variance per sample: from the row's standard error, s² = N·se².
-    job.step(u64::MAX);
-    let row = job.rows()[0];
+    job.step(u64::MAX)?;
+    let row = job
+        .rows()
+        .first()
+        .copied()
+        .ok_or_else(|| Error::invalid("--samples", "no samples were run"))?;
     var_sum += row.std_error * row.std_error * samples as f64;
     let ns = row.seconds * 1e9 / (samples as f64 * f64::from(runs));
     let se_of_mean = row.std_error / f64::from(runs).sqrt();
@@ -440,7 +450,9 @@ mod tests {
         ConvergeJob::new(
             Work::MonteCarlo {
                 estimator: Box::new(Linear),
-                points: Box::new(|run, _n| Box::new(Hashed(u64::from(run) * 7 + 1))),
+                points: Box::new(|run, _n| {
+                    Ok(Box::new(Hashed(u64::from(run) * 7 + 1)) as Box<dyn PointSource>)
+                }),
             },
             1.0,
             levels(1, 1 << 14),
@@ -452,12 +464,12 @@ mod tests {
     #[test]
     fn slicing_does_not_change_the_bits_and_rmse_falls_like_root_n() {
         let mut whole = job();
-        whole.step(u64::MAX);
+        whole.step(u64::MAX).unwrap();
         assert!(whole.is_done(), "done in one step");
         let mut sliced = job();
         let mut calls = 0;
         while !sliced.is_done() {
-            sliced.step(3000);
+            sliced.step(3000).unwrap();
             calls += 1;
         }
         assert!(calls > 10, "work was sliced ({calls} calls)");
