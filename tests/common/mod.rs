@@ -53,11 +53,7 @@ pub fn scene_file(text: &str) -> tempfile::NamedTempFile {
 /// When the binary fails or prints something that is not JSON.
 pub fn eval_json(text: &str) -> serde_json::Value {
     let f = scene_file(text);
-    let run = steradian([
-        "eval".as_ref(),
-        f.path().as_os_str(),
-        "--json".as_ref(),
-    ]);
+    let run = steradian(["eval".as_ref(), f.path().as_os_str(), "--json".as_ref()]);
     assert_eq!(run.code, Some(0), "eval failed: {}\n{text}", run.stderr);
     serde_json::from_str(&run.stdout).expect("eval --json prints JSON")
 }

@@ -11,7 +11,7 @@ use steradian::solid_angle::fraction_of_sphere;
 pub struct Args {
     /// The scene file (TOML: [receiver], optional [sky], any number of [[emitter]]).
     scene: PathBuf,
-    /// Print one JSON object {"emitters": [...], "sky": {...} | null, "irradiance"}.
+    /// Print one JSON object (keys `emitters`, `sky` or null, `irradiance`) instead of a table.
     #[arg(long)]
     json: bool,
 }

@@ -20,7 +20,7 @@ pub struct Args {
     /// Azimuthal extent dφ in (0, 2π] (radians).
     #[arg(long, allow_negative_numbers = true)]
     dphi: f64,
-    /// Print one JSON object {"exact", "approx", "rel_error", "h", "w"} instead of a table.
+    /// Print one JSON object (keys `exact`, `approx`, `rel_error`, `h`, `w`) instead of a table.
     #[arg(long)]
     json: bool,
 }
@@ -76,6 +76,11 @@ pub fn run(args: &Args) -> Result<String, String> {
         "(approx − exact) / exact".to_string(),
     ]);
     t.row(["h".into(), num(p.h), "rad".into(), "dθ".to_string()]);
-    t.row(["w".into(), num(p.w), "rad".into(), "sin θ0 · dφ".to_string()]);
+    t.row([
+        "w".into(),
+        num(p.w),
+        "rad".into(),
+        "sin θ0 · dφ".to_string(),
+    ]);
     Ok(t.render())
 }
