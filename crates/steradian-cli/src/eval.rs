@@ -9,7 +9,7 @@ use steradian::solid_angle::fraction_of_sphere;
 /// Arguments of `steradian eval`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The scene file (TOML: [receiver], optional [sky], any number of [[emitter]]).
+    /// The scene file: TOML with a receiver, an optional sky and any number of emitters.
     scene: PathBuf,
     /// Print one JSON object (keys `emitters`, `sky` or null, `irradiance`) instead of a table.
     #[arg(long)]
