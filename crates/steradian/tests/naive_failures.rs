@@ -143,11 +143,8 @@ fn on_axis_disk_formula_cancels_far_away() {
     }
     let far = |d: f64| solid_angle::disk(DVec3::new(0.0, 0.0, d), &disk).unwrap();
     assert!(rel(far(1e4), disk_exact(1e4, 1.0)) < 1e-15, "robust far");
-    assert_eq!(
-        naive::disk_on_axis(1e4_f32, 1.0),
-        0.0,
-        "f32 at 1e4 R gives 0"
-    );
+    let z = naive::disk_on_axis(1e4_f32, 1.0);
+    assert!(z.abs() < f32::MIN_POSITIVE, "f32 at 1e4 R gives 0: {z:e}");
     let e = rel(f64::from(naive::disk_on_axis(1e3_f32, 1.0)), far(1e3));
     assert!(e > 0.01, "f32 at 1e3 R off by {e:e}");
     let e = rel(naive::disk_on_axis(1e6, 1.0), far(1e6));
