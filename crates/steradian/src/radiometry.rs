@@ -426,6 +426,24 @@ fn atan_ratio(y: f64) -> f64 {
     }
 }
 
+/// atan(y) − y without cancellation for small |y| (its Taylor series below 0.3).
+fn atan_minus_identity(y: f64) -> f64 {
+    if y.abs() < 0.3 {
+        let y2 = y * y;
+        let mut term = -y * y2; // (−1)^k y^(2k+1), k = 1
+        let mut sum = 0.0;
+        let mut k = 1.0;
+        while term.abs() > 1e-18 * y.abs() * y2 && k < 60.0 {
+            sum += term / (2.0 * k + 1.0);
+            term *= -y2;
+            k += 1.0;
+        }
+        sum
+    } else {
+        y.atan() - y
+    }
+}
+
 /// ln(1 + x)/x, accurate at and near x = 0 (x > −1).
 fn log1p_ratio(x: f64) -> f64 {
     if x.abs() < 1e-8 {
@@ -594,7 +612,9 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
 ///   x = √(H² − 1) = √((d − R)(d + R))/R and q = √(1 − H²cos²θ) = √((R − h)(R + h))/R;
 ///   evaluated as F = [atan2(q, x) + (cosθ·atan2(q, −x cosθ) − x q)/H²]/π, which is the
 ///   same value with both inverse functions turned into atan2 of well-conditioned
-///   arguments (the textbook asin/acos lose half the digits near the tangent cases).
+///   arguments (the textbook asin/acos lose half the digits near the tangent cases), and
+///   with atan2(q, x) − xq/H² rewritten as [atan(y) − y] + y/H², y = q/x, since those two
+///   terms cancel to O(1/H³) for a small far sphere cut by the horizon.
 ///
 /// ```
 /// use steradian::{geometry::{Receiver, Sphere}, radiometry::sphere_irradiance, DVec3};
@@ -631,7 +651,10 @@ pub fn sphere_irradiance(r: &Receiver, s: &Sphere, radiance: f64) -> Result<f64>
         let q = crate::math::safe_sqrt((rr - h) * (rr + h)) / rr;
         let cos_t = h / dist;
         let inv_h2 = (rr / dist) * (rr / dist);
-        (q.atan2(x) + (cos_t * q.atan2(-x * cos_t) - x * q) * inv_h2) / PI
+        // atan2(q, x) − xq/H² = [atan(y) − y] + y/H² with y = q/x (x² = H² − 1): the two
+        // O(1/H) terms cancel for a small far sphere, so they are combined analytically.
+        let y = q / x;
+        (atan_minus_identity(y) + y * inv_h2 + cos_t * q.atan2(-x * cos_t) * inv_h2) / PI
     };
     let e = PI * radiance * f.clamp(0.0, 1.0);
     crate::error::finite_result("sphere", e)
@@ -677,6 +700,23 @@ mod tests {
             let want = if y == 0.0 { 1.0 } else { f64::ln_1p(y) / y };
             assert!((log1p_ratio(y) - want).abs() < 1e-15, "log1p_ratio({y})");
         }
+    }
+
+    #[test]
+    fn atan_minus_identity_matches_its_definition() {
+        for &y in &[0.299_f64, 0.301, 0.5, -2.0] {
+            let want = y.atan() - y;
+            let got = atan_minus_identity(y);
+            assert!((got - want).abs() < 1e-15 * want.abs().max(1e-3), "at {y}");
+        }
+        // Series against the first terms for tiny y.
+        let y = 1e-3_f64;
+        let want = -y.powi(3) / 3.0 + y.powi(5) / 5.0 - y.powi(7) / 7.0;
+        assert!(
+            (atan_minus_identity(y) - want).abs() < 1e-16 * want.abs(),
+            "tiny y"
+        );
+        assert_eq!(atan_minus_identity(0.0), 0.0, "zero");
     }
 
     #[test]
