@@ -1,1 +1,247 @@
-//! (in progress)
+//! Point sets on [0, 1)²: independent random points, jittered (stratified) points and
+//! Owen-scrambled Sobol' points.
+//!
+//! Every point is a pure function of (seed, run, dim, index, n): an estimator can split
+//! its n samples across threads by index ranges and get bit-identical results, on every
+//! platform (wasm32 included: no threads, clocks or platform randomness are used).
+//! `dim` numbers the 2-D pairs that one sample draws (dim 0 for the first pair, 1 for a
+//! second, …); different (seed, run, dim) give statistically independent streams,
+//! derived by hashing, never from thread ids.
+
+use crate::error::{Error, Result};
+use rand_core::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+/// The kind of point set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PointSet {
+    /// Independent uniform points: point i is the outputs 2i and 2i + 1 of one PCG-64
+    /// stream (O'Neill 2014; `rand_pcg::Pcg64`) seeded by hash(seed, run, dim),
+    /// 53 random bits per coordinate. RMSE ∝ N^(−1/2).
+    Random,
+    /// Jittered points on an m × m grid, m = ⌈√n⌉: point i lies uniformly in its own
+    /// cell. When n is a square every cell holds exactly one point; otherwise the n
+    /// points occupy n distinct cells of the m² chosen by a pseudo-random permutation
+    /// (Kensler 2013, "Correlated multi-jittered sampling") keyed by (seed, run, dim),
+    /// so each point is still uniform on [0, 1)² and the estimator unbiased.
+    /// RMSE ∝ N^(−3/4) across an edge, N^(−1) on smooth integrands.
+    Jittered,
+    /// Sobol' points with Owen scrambling and nested uniform index shuffling (Burley
+    /// 2020, the `sobol_burley` crate), scramble seed = hash(seed, run), dimensions
+    /// 2·dim and 2·dim + 1. For n a power of two the first n points are a (0, m, 2)-net.
+    /// At most 2¹⁶ points, 24 bits per coordinate (the crate's f32 output).
+    /// RMSE up to N^(−3/2) on smooth integrands.
+    Sobol,
+}
+
+/// The largest n for [`PointSet::Sobol`] (the `sobol_burley` index limit).
+pub const SOBOL_MAX_POINTS: u64 = 1 << 16;
+
+/// The largest n for [`PointSet::Jittered`] (the grid must fit the 32-bit permutation).
+pub const JITTERED_MAX_POINTS: u64 = 1 << 30;
+
+/// SplitMix64's finaliser (Steele, Lea and Flood 2014): a bijective 64-bit mix.
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The stream key of (seed, run, dim).
+fn key(seed: u64, run: u64, dim: u32) -> u64 {
+    mix(seed ^ mix(run ^ mix(u64::from(dim) ^ 0x5eed_5eed_0000_0000)))
+}
+
+/// 53 high bits of x as a double in [0, 1).
+fn unit_f64(x: u64) -> f64 {
+    (x >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// Kensler's hashed permutation of [0, l) (cycle walking), keyed by p.
+fn permute(mut i: u32, l: u32, p: u32) -> u32 {
+    let mut w = l - 1;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    loop {
+        i ^= p;
+        i = i.wrapping_mul(0xe170_893d);
+        i ^= p >> 16;
+        i ^= (i & w) >> 4;
+        i ^= p >> 8;
+        i = i.wrapping_mul(0x0929_eb3f);
+        i ^= p >> 23;
+        i ^= (i & w) >> 1;
+        i = i.wrapping_mul(1 | p >> 27);
+        i = i.wrapping_mul(0x6935_fa69);
+        i ^= (i & w) >> 11;
+        i = i.wrapping_mul(0x74dc_b303);
+        i ^= (i & w) >> 2;
+        i = i.wrapping_mul(0x9e50_1cc3);
+        i ^= (i & w) >> 2;
+        i = i.wrapping_mul(0xc860_a3df);
+        i &= w;
+        i ^= i >> 5;
+        if i < l {
+            break;
+        }
+    }
+    ((u64::from(i) + u64::from(p)) % u64::from(l)) as u32
+}
+
+impl PointSet {
+    /// The scheme's name: `random`, `jittered`, `sobol`.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Random => "random",
+            Self::Jittered => "jittered",
+            Self::Sobol => "sobol",
+        }
+    }
+
+    /// The generator of the n points of run `run` with seed `seed` for pair `dim`.
+    ///
+    /// # Errors
+    /// `n: must be > 0`; `n: at most 65536 for sobol`; `n: at most 2^30 for jittered`;
+    /// `dim: too large for sobol` (dim ≥ 128).
+    ///
+    /// ```
+    /// use steradian::sampling::points::PointSet;
+    /// let g = PointSet::Jittered.generator(1, 0, 0, 4).unwrap();
+    /// let mut cells: Vec<(u32, u32)> = (0..4)
+    ///     .map(|i| { let p = g.point(i); ((p[0] * 2.0) as u32, (p[1] * 2.0) as u32) })
+    ///     .collect();
+    /// cells.sort();
+    /// assert_eq!(cells, vec![(0, 0), (0, 1), (1, 0), (1, 1)]);
+    /// ```
+    pub fn generator(self, seed: u64, run: u64, dim: u32, n: u64) -> Result<Points> {
+        if n == 0 {
+            return Err(Error::invalid("n", "must be > 0"));
+        }
+        let mut m = 1;
+        match self {
+            Self::Random => {}
+            Self::Jittered => {
+                if n > JITTERED_MAX_POINTS {
+                    return Err(Error::invalid("n", "at most 2^30 for jittered"));
+                }
+                m = (n as f64).sqrt().ceil() as u64;
+                while m * m < n {
+                    m += 1;
+                }
+                while m > 1 && (m - 1) * (m - 1) >= n {
+                    m -= 1;
+                }
+            }
+            Self::Sobol => {
+                if n > SOBOL_MAX_POINTS {
+                    return Err(Error::invalid("n", "at most 65536 for sobol"));
+                }
+                if 2 * u64::from(dim) + 1 >= u64::from(sobol_burley::NUM_DIMENSIONS) {
+                    return Err(Error::invalid("dim", "too large for sobol"));
+                }
+            }
+        }
+        let k = key(seed, run, dim);
+        Ok(Points {
+            set: self,
+            n,
+            m,
+            key: k,
+            sobol_seed: (mix(seed ^ mix(run)) >> 32) as u32,
+            dim,
+        })
+    }
+}
+
+/// The points of one (set, seed, run, dim, n), made by [`PointSet::generator`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Points {
+    set: PointSet,
+    n: u64,
+    m: u64,
+    key: u64,
+    sobol_seed: u32,
+    dim: u32,
+}
+
+impl Points {
+    /// The number of points n.
+    #[must_use]
+    pub fn len(&self) -> u64 {
+        self.n
+    }
+
+    /// Always false (n ≥ 1).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// The PCG stream of this generator, positioned at point `index`.
+    fn stream_at(&self, index: u64) -> Pcg64 {
+        let mut rng = Pcg64::seed_from_u64(self.key);
+        rng.advance(2 * u128::from(index));
+        rng
+    }
+
+    /// Point `index` (taken modulo n), in [0, 1)². Random access: the PCG stream is
+    /// advanced in O(log index); use [`Points::iter_from`] for consecutive points.
+    #[must_use]
+    pub fn point(&self, index: u64) -> [f64; 2] {
+        let i = index % self.n;
+        match self.set {
+            PointSet::Sobol => self.sobol(i),
+            _ => {
+                let mut rng = self.stream_at(i);
+                self.from_stream(i, &mut rng)
+            }
+        }
+    }
+
+    fn sobol(&self, i: u64) -> [f64; 2] {
+        let i = i as u32;
+        [
+            f64::from(sobol_burley::sample(i, 2 * self.dim, self.sobol_seed)),
+            f64::from(sobol_burley::sample(i, 2 * self.dim + 1, self.sobol_seed)),
+        ]
+    }
+
+    fn from_stream(&self, i: u64, rng: &mut Pcg64) -> [f64; 2] {
+        let a = unit_f64(rng.next_u64());
+        let b = unit_f64(rng.next_u64());
+        match self.set {
+            PointSet::Random | PointSet::Sobol => [a, b],
+            PointSet::Jittered => {
+                let cells = self.m * self.m;
+                let c = if cells == self.n {
+                    i
+                } else {
+                    u64::from(permute(i as u32, cells as u32, self.key as u32))
+                };
+                let m = self.m as f64;
+                let x = ((c % self.m) as f64 + a) / m;
+                let y = ((c / self.m) as f64 + b) / m;
+                // (k + a)/m may round up to 1 for the last cell.
+                [
+                    x.min(1.0 - f64::EPSILON / 2.0),
+                    y.min(1.0 - f64::EPSILON / 2.0),
+                ]
+            }
+        }
+    }
+
+    /// The points `start`, `start + 1`, …, n − 1 in order (the same values as
+    /// [`Points::point`], generated sequentially).
+    pub fn iter_from(&self, start: u64) -> impl Iterator<Item = [f64; 2]> + '_ {
+        let mut rng = self.stream_at(start);
+        (start..self.n).map(move |i| match self.set {
+            PointSet::Sobol => self.sobol(i),
+            _ => self.from_stream(i, &mut rng),
+        })
+    }
+}
