@@ -10,10 +10,10 @@ use super::prepared::PreparedScene;
 use super::quadrature;
 use super::runs::{SampleEstimator, Work};
 use crate::error::{Error, Result};
+use crate::geometry::Triangle;
 use crate::geometry::{Receiver, Shape};
 use crate::radiometry::Emitter;
 use crate::sampling::area::{self, AreaSample, PolygonAreaSampler, SphereCapSampler};
-use crate::geometry::Triangle;
 use crate::sampling::spherical_rectangle::SphericalRectangle;
 use crate::sampling::spherical_triangle::SphericalTriangle;
 use crate::sampling::warps::{self, Cone};
@@ -128,13 +128,19 @@ impl EstimatorKind {
     /// # Errors
     /// `--estimator: unknown estimator "x" (expected one of …)`.
     pub fn from_name(name: &str) -> Result<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == name).ok_or_else(|| {
-            let names: Vec<&str> = Self::ALL.iter().map(|k| k.name()).collect();
-            Error::invalid(
-                "--estimator",
-                format!("unknown estimator \"{name}\" (expected one of {})", names.join(", ")),
-            )
-        })
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::ALL.iter().map(|k| k.name()).collect();
+                Error::invalid(
+                    "--estimator",
+                    format!(
+                        "unknown estimator \"{name}\" (expected one of {})",
+                        names.join(", ")
+                    ),
+                )
+            })
     }
 
     /// True for the deterministic quadrature rules (no point sets, no runs).
@@ -251,9 +257,16 @@ impl TriangleFan {
             cdf.push(total);
         }
         if triangles.is_empty() || !(total > 0.0) {
-            return Err(Error::invalid("point", "in the plane of the emitter (zero solid angle)"));
+            return Err(Error::invalid(
+                "point",
+                "in the plane of the emitter (zero solid angle)",
+            ));
         }
-        Ok(Self { triangles, cdf, arvo })
+        Ok(Self {
+            triangles,
+            cdf,
+            arvo,
+        })
     }
 
     fn solid_angle(&self) -> f64 {
@@ -263,13 +276,27 @@ impl TriangleFan {
     fn sample(&self, u: [f64; 2]) -> DirectionSample {
         let total = self.solid_angle();
         let x = u[0] * total;
-        let i = self.cdf.partition_point(|&c| c <= x).min(self.cdf.len() - 1);
+        let i = self
+            .cdf
+            .partition_point(|&c| c <= x)
+            .min(self.cdf.len() - 1);
         let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
         let width = self.cdf[i] - lo;
-        let u0 = if width > 0.0 { ((x - lo) / width).clamp(0.0, 1.0) } else { 0.5 };
+        let u0 = if width > 0.0 {
+            ((x - lo) / width).clamp(0.0, 1.0)
+        } else {
+            0.5
+        };
         let t = &self.triangles[i];
-        let s = if self.arvo { t.sample_arvo([u0, u[1]]) } else { t.sample([u0, u[1]]) };
-        DirectionSample { dir: s.dir, pdf: 1.0 / total }
+        let s = if self.arvo {
+            t.sample_arvo([u0, u[1]])
+        } else {
+            t.sample([u0, u[1]])
+        };
+        DirectionSample {
+            dir: s.dir,
+            pdf: 1.0 / total,
+        }
     }
 
     fn pdf(&self, w: DVec3) -> f64 {
@@ -320,7 +347,12 @@ struct SampledEmitter {
 
 /// The bounding cone of a disk or sphere seen from `p`: centre c, radius R; when P is
 /// inside the bounding sphere of a disk, the half space on the disk's side.
-fn bounding_cone(p: DVec3, center: DVec3, radius: f64, plane_normal: Option<DVec3>) -> Result<ConeSampler> {
+fn bounding_cone(
+    p: DVec3,
+    center: DVec3,
+    radius: f64,
+    plane_normal: Option<DVec3>,
+) -> Result<ConeSampler> {
     let c = center - p;
     let d = c.length();
     if d > radius * (1.0 + 1e-9) {
@@ -354,7 +386,12 @@ fn area_sampler(p: DVec3, shape: &Shape) -> Result<AreaSampler> {
 }
 
 fn solid_angle_sampler(p: DVec3, shape: &Shape, arvo: bool) -> Result<LightSampler> {
-    let exact = |sampler| Ok(LightSampler::Direction { sampler, test_hit: false });
+    let exact = |sampler| {
+        Ok(LightSampler::Direction {
+            sampler,
+            test_hit: false,
+        })
+    };
     match shape {
         Shape::Rectangle(r) if !arvo => {
             return exact(DirectionSampler::Rectangle(SphericalRectangle::new(p, r)?));
@@ -463,7 +500,11 @@ impl SampleEstimator for LightEstimator {
                 any = true;
             }
         }
-        if any || self.dims() == 0 { Some(sum) } else { None }
+        if any || self.dims() == 0 {
+            Some(sum)
+        } else {
+            None
+        }
     }
 }
 
@@ -534,7 +575,10 @@ fn check_emitters(kind: EstimatorKind, emitters: &[Emitter]) -> Result<()> {
 /// # Errors
 /// [`Error::NotApplicable`] naming the estimator and the emitter when the estimator
 /// cannot handle the scene (e.g. `projected-solid-angle` with a disk).
-pub fn build_sample_estimator(kind: EstimatorKind, scene: &Scene) -> Result<Box<dyn SampleEstimator>> {
+pub fn build_sample_estimator(
+    kind: EstimatorKind,
+    scene: &Scene,
+) -> Result<Box<dyn SampleEstimator>> {
     let prepared = PreparedScene::new(scene);
     let receiver = *scene.receiver();
     let frame = Frame::from_unit_normal(receiver.normal());
@@ -590,9 +634,9 @@ pub fn build_sample_estimator(kind: EstimatorKind, scene: &Scene) -> Result<Box<
                     .map_err(|err| err.prefixed(&format!("emitter[{i}]")))
             })?,
         })),
-        EstimatorKind::ProjectedSolidAngle => Err(
-            Error::not_applicable(kind.name(), "not available yet"),
-        ),
+        EstimatorKind::ProjectedSolidAngle => {
+            Err(Error::not_applicable(kind.name(), "not available yet"))
+        }
         EstimatorKind::QuadratureMidpoint | EstimatorKind::QuadratureGauss => Err(
             Error::not_applicable(kind.name(), "a deterministic rule: use build_work"),
         ),
