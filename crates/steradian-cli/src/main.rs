@@ -3,6 +3,10 @@
 //! ```text
 //! steradian eval SCENE.toml [--json]
 //! steradian patch --theta0 T --dtheta DT --phi0 P --dphi DP [--json]
+//! steradian converge SCENE --estimator NAME [--points random|jittered|sobol] [--samples N]
+//!                          [--runs R] [--seed S] [--json|--csv]
+//! steradian compare SCENE [--samples N] [--runs R] [--seed S] [--json|--csv]
+//! steradian estimators
 //! ```
 //!
 //! Results go to stdout (an aligned table, or one JSON object with `--json`). Any error
@@ -15,9 +19,13 @@
 //! and one match arm.
 #![forbid(unsafe_code)]
 
+mod compare;
+mod converge;
+mod estimators;
 mod eval;
 mod output;
 mod patch;
+mod study_args;
 
 use clap::error::ErrorKind;
 use clap::{CommandFactory, Parser, Subcommand};
@@ -37,6 +45,12 @@ enum Command {
     Eval(eval::Args),
     /// Exact and approximate area of the spherical patch θ ∈ [θ0, θ0+dθ], φ ∈ [φ0, φ0+dφ].
     Patch(patch::Args),
+    /// Convergence of one estimator of the scene's irradiance as N doubles.
+    Converge(converge::Args),
+    /// Speed against accuracy of every applicable estimator and point set.
+    Compare(compare::Args),
+    /// The estimators, one line each.
+    Estimators(estimators::Args),
 }
 
 impl Command {
@@ -44,6 +58,9 @@ impl Command {
         match self {
             Self::Eval(args) => eval::run(args),
             Self::Patch(args) => patch::run(args),
+            Self::Converge(args) => converge::run(args),
+            Self::Compare(args) => compare::run(args),
+            Self::Estimators(args) => estimators::run(args),
         }
     }
 }

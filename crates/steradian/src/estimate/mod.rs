@@ -7,4 +7,4 @@ pub mod prepared;
 pub mod quadrature;
 pub mod runs;
 pub mod stats;
-// pub mod study; (enabled once the point sets land)
+pub mod study;
