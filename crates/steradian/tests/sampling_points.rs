@@ -1,4 +1,5 @@
 //! Tests of the point sets: determinism, independence, stratification, convergence.
+#![allow(clippy::unwrap_used, clippy::type_complexity, clippy::float_cmp)] // tests unwrap known-good shapes
 
 mod sampling_common;
 

@@ -1,4 +1,5 @@
 //! Tests of solid-angle and projected-solid-angle polygon sampling.
+#![allow(clippy::unwrap_used, clippy::type_complexity)] // tests unwrap known-good shapes
 
 mod sampling_common;
 
@@ -11,7 +12,7 @@ use steradian::geometry::Polygon;
 use steradian::sampling::Frame;
 use steradian::sampling::polygon::{ProjectedPolygon, SolidAnglePolygon};
 
-const E_SQUARE: f64 = 0.752274688454107;
+const E_SQUARE: f64 = 0.752_274_688_454_107;
 
 fn square() -> Polygon {
     Polygon::new(vec![

@@ -1,5 +1,6 @@
 //! Tests of the area samplers and of spherical triangle and rectangle sampling on
 //! scenes with independent closed forms.
+#![allow(clippy::unwrap_used, clippy::type_complexity)] // tests unwrap known-good shapes
 
 mod sampling_common;
 
@@ -21,7 +22,7 @@ use steradian::sampling::warps::sample_cosine_hemisphere;
 
 /// Irradiance at the origin (normal +Z) of the L = 1 unit square centred at (0, 0, 1)
 /// (the GUIDE's anchor scene; also Lambert's formula below).
-const E_SQUARE: f64 = 0.752274688454107;
+const E_SQUARE: f64 = 0.752_274_688_454_107;
 
 fn square() -> Rectangle {
     Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::X, DVec3::Y]).unwrap()
@@ -331,7 +332,7 @@ fn samples(n: usize, seed: u64, s: &dyn Fn([f64; 2]) -> DVec3) -> Vec<DVec3> {
 fn area_pdf_omega(rect: &Rectangle, d: DVec3) -> f64 {
     let n = rect.normal();
     let t = rect.corner().dot(n) / d.dot(n);
-    if !(t > 0.0) || invert_rectangle(t * d, rect).is_none() {
+    if t.is_nan() || t <= 0.0 || invert_rectangle(t * d, rect).is_none() {
         return 0.0;
     }
     t * t / (rect.area() * d.dot(n).abs())

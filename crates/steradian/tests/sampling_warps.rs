@@ -1,4 +1,5 @@
 //! Tests of the hemisphere, sphere, cosine, cone and (θ, φ) warps.
+#![allow(clippy::unwrap_used, clippy::type_complexity)] // tests unwrap known-good shapes
 
 mod sampling_common;
 
@@ -61,7 +62,7 @@ fn round_trips() {
     for cone in [
         Cone::new(0.5).unwrap(),
         Cone::new(3.0).unwrap(),
-        Cone::from_sphere(1.495978707e11, 6.957e8).unwrap(),
+        Cone::from_sphere(1.495_978_707e11, 6.957e8).unwrap(),
     ] {
         assert_round_trip("cone", &|u| cone.sample(u).dir, &|d| cone.invert(d));
     }
@@ -105,7 +106,7 @@ fn pdfs_integrate_to_one() {
 #[test]
 fn tiny_cone_keeps_its_solid_angle() {
     // The Sun from 1 au: Ω = 2π(1 − cosα), sinα = R/d; independent form 4π sin²(α/2).
-    let (d, r) = (1.495978707e11_f64, 6.957e8_f64);
+    let (d, r) = (1.495_978_707e11_f64, 6.957e8_f64);
     let cone = Cone::from_sphere(d, r).unwrap();
     let alpha = (r / d).asin();
     let exact = 4.0 * PI * (0.5 * alpha).sin().powi(2);

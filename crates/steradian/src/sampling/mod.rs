@@ -27,6 +27,11 @@
 //! * [`polygon`]: solid-angle and projected-solid-angle sampling of a convex polygon.
 //! * [`points`]: random, jittered and Owen-scrambled Sobol' point sets.
 
+// `!(x > 0.0)` is deliberate throughout: unlike `x <= 0.0` it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// The docs use the papers' math notation (pdf_A, r_in, E⊥), not code identifiers.
+#![allow(clippy::doc_markdown)]
+
 pub mod area;
 pub mod points;
 pub mod polygon;

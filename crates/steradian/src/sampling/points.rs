@@ -194,12 +194,11 @@ impl Points {
     #[must_use]
     pub fn point(&self, index: u64) -> [f64; 2] {
         let i = index % self.n;
-        match self.set {
-            PointSet::Sobol => self.sobol(i),
-            _ => {
-                let mut rng = self.stream_at(i);
-                self.from_stream(i, &mut rng)
-            }
+        if self.set == PointSet::Sobol {
+            self.sobol(i)
+        } else {
+            let mut rng = self.stream_at(i);
+            self.point_from_stream(i, &mut rng)
         }
     }
 
@@ -211,7 +210,7 @@ impl Points {
         ]
     }
 
-    fn from_stream(&self, i: u64, rng: &mut Pcg64) -> [f64; 2] {
+    fn point_from_stream(&self, i: u64, rng: &mut Pcg64) -> [f64; 2] {
         let a = unit_f64(rng.next_u64());
         let b = unit_f64(rng.next_u64());
         match self.set {
@@ -241,7 +240,7 @@ impl Points {
         let mut rng = self.stream_at(start);
         (start..self.n).map(move |i| match self.set {
             PointSet::Sobol => self.sobol(i),
-            _ => self.from_stream(i, &mut rng),
+            _ => self.point_from_stream(i, &mut rng),
         })
     }
 }

@@ -121,7 +121,9 @@ impl SphericalRectangle {
         let au = u[0] * self.solid_angle - self.k;
         let (sa, ca) = au.sin_cos();
         let fu = (ca * self.b0 - self.b1) / sa;
-        let cu = (1.0 / fu.hypot(self.b0)).copysign(fu);
+        // √(fu² + b₀²) without hypot: fu is finite or caught below, and hypot is slow.
+        #[allow(clippy::imprecise_flops)]
+        let cu = (1.0 / (fu * fu + self.b0 * self.b0).sqrt()).copysign(fu);
         let cu = if cu.is_finite() {
             cu.clamp(-1.0 + 1e-16, 1.0 - 1e-16)
         } else {

@@ -374,7 +374,7 @@ pub fn theta_phi_pdf(dir: DVec3) -> f64 {
     if !(dir.z >= 0.0) {
         return 0.0;
     }
-    let st = (dir.x * dir.x + dir.y * dir.y).sqrt();
+    let st = dir.x.hypot(dir.y);
     if st > 0.0 {
         1.0 / (PI * PI * st)
     } else {
@@ -389,7 +389,7 @@ pub fn invert_theta_phi(dir: DVec3) -> Option<[f64; 2]> {
     if !(dir.z >= 0.0) {
         return None;
     }
-    let theta = (dir.x * dir.x + dir.y * dir.y).sqrt().atan2(dir.z);
+    let theta = dir.x.hypot(dir.y).atan2(dir.z);
     Some([(theta / FRAC_PI_2).min(1.0), azimuth_fraction(dir.x, dir.y)])
 }
 

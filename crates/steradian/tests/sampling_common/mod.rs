@@ -1,7 +1,7 @@
 //! Shared checks for the sampling tests: Gauss–Legendre quadrature, a χ² goodness-of-fit
 //! test on a (θ, φ) histogram (after Mitsuba 3's `chi2.py`), Monte Carlo statistics and
 //! the log-log slope of the RMSE.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
 use rand_core::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
