@@ -15,9 +15,8 @@ use glam::DVec3;
 #[derive(Debug, Clone, PartialEq)]
 pub enum HitTest {
     /// A convex polygon seen from P: ω hits it iff ω·mᵢ ≥ 0 for every edge plane
-    /// normal mᵢ = vᵢ × vᵢ₊₁ (vertices relative to P, oriented so the polygon is
-    /// counter-clockwise from P). `front` is the emitter's normal side test: a one-sided
-    /// emitter reaches P only when ω·n_e < 0.
+    /// normal mᵢ = ±vᵢ × vᵢ₊₁ (vertices relative to P, the sign chosen so that the
+    /// pyramid over the polygon is the side where all are ≥ 0).
     Polygon {
         /// Edge plane normals (not normalised).
         edge_normals: Vec<DVec3>,
@@ -97,9 +96,10 @@ impl PreparedEmitter {
                 if h == 0.0 {
                     (HitTest::Never, false)
                 } else {
-                    // Seen from P on the front side (h < 0) the right-hand order is
-                    // counter-clockwise; on the back side reverse the edge normals.
-                    let sign = if h < 0.0 { 1.0 } else { -1.0 };
+                    // ω·(vᵢ × vᵢ₊₁) has the sign of h = v₀·n for ω inside the pyramid over
+                    // the polygon (the triple products add up to 2·area·h): flip the edge
+                    // normals on the front side so that "inside" is always "all ≥ 0".
+                    let sign = if h > 0.0 { 1.0 } else { -1.0 };
                     let n = verts.len();
                     let edge_normals = (0..n)
                         .map(|i| sign * verts[i].cross(verts[(i + 1) % n] - verts[i]))
