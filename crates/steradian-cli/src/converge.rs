@@ -104,7 +104,13 @@ pub fn run(args: &Args) -> Result<String, String> {
     }
     let mut t = Table::new();
     t.row([
-        "N", "mean", "std_error", "rmse", "rel_rmse", "nonfinite", "seconds",
+        "N",
+        "mean",
+        "std_error",
+        "rmse",
+        "rel_rmse",
+        "nonfinite",
+        "seconds",
     ]);
     for r in &rows {
         t.row([
@@ -122,7 +128,8 @@ pub fn run(args: &Args) -> Result<String, String> {
         c.estimator,
         c.points,
         num(c.reference),
-        c.slope.map_or_else(|| "-".to_string(), |s| format!("{s:.3}")),
+        c.slope
+            .map_or_else(|| "-".to_string(), |s| format!("{s:.3}")),
         t.render()
     ))
 }

@@ -10,10 +10,11 @@ use super::prepared::PreparedScene;
 use super::quadrature;
 use super::runs::{SampleEstimator, Work};
 use crate::error::{Error, Result};
-use crate::geometry::Triangle;
+use crate::geometry::Polygon;
 use crate::geometry::{Receiver, Shape};
 use crate::radiometry::Emitter;
 use crate::sampling::area::{self, AreaSample, PolygonAreaSampler, SphereCapSampler};
+use crate::sampling::polygon::{ProjectedPolygon, SolidAnglePolygon};
 use crate::sampling::spherical_rectangle::SphericalRectangle;
 use crate::sampling::spherical_triangle::SphericalTriangle;
 use crate::sampling::warps::{self, Cone};
@@ -207,6 +208,8 @@ enum LightSampler {
         sampler: DirectionSampler,
         test_hit: bool,
     },
+    /// Nothing of the emitter is above the receiver's horizon.
+    Nothing,
 }
 
 enum AreaSampler {
@@ -235,83 +238,15 @@ struct ConeSampler {
     frame: Frame,
 }
 
-/// A convex polygon fanned into spherical triangles from vertex 0, one chosen by its
-/// share of the solid angle (u₀ is re-scaled into the chosen triangle's range).
-struct TriangleFan {
-    triangles: Vec<SphericalTriangle>,
-    /// Running sums of the triangles' solid angles; the last is the polygon's Ω.
-    cdf: Vec<f64>,
-    arvo: bool,
-}
-
-impl TriangleFan {
-    fn new(p: DVec3, vertices: &[DVec3], arvo: bool) -> Result<Self> {
-        let mut triangles = Vec::with_capacity(vertices.len().saturating_sub(2));
-        let mut cdf = Vec::with_capacity(triangles.capacity());
-        let mut total = 0.0;
-        for i in 1..vertices.len().saturating_sub(1) {
-            let tri = Triangle::new([vertices[0], vertices[i], vertices[i + 1]])?;
-            let st = SphericalTriangle::new(p, &tri)?;
-            total += st.solid_angle();
-            triangles.push(st);
-            cdf.push(total);
-        }
-        if triangles.is_empty() || !(total > 0.0) {
-            return Err(Error::invalid(
-                "point",
-                "in the plane of the emitter (zero solid angle)",
-            ));
-        }
-        Ok(Self {
-            triangles,
-            cdf,
-            arvo,
-        })
-    }
-
-    fn solid_angle(&self) -> f64 {
-        self.cdf.last().copied().unwrap_or(0.0)
-    }
-
-    fn sample(&self, u: [f64; 2]) -> DirectionSample {
-        let total = self.solid_angle();
-        let x = u[0] * total;
-        let i = self
-            .cdf
-            .partition_point(|&c| c <= x)
-            .min(self.cdf.len() - 1);
-        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
-        let width = self.cdf[i] - lo;
-        let u0 = if width > 0.0 {
-            ((x - lo) / width).clamp(0.0, 1.0)
-        } else {
-            0.5
-        };
-        let t = &self.triangles[i];
-        let s = if self.arvo {
-            t.sample_arvo([u0, u[1]])
-        } else {
-            t.sample([u0, u[1]])
-        };
-        DirectionSample {
-            dir: s.dir,
-            pdf: 1.0 / total,
-        }
-    }
-
-    fn pdf(&self, w: DVec3) -> f64 {
-        if self.triangles.iter().any(|t| t.contains(w)) {
-            1.0 / self.solid_angle()
-        } else {
-            0.0
-        }
-    }
-}
-
 enum DirectionSampler {
     Cone(ConeSampler),
     Rectangle(SphericalRectangle),
-    Fan(TriangleFan),
+    Triangle(SphericalTriangle),
+    Polygon {
+        sampler: SolidAnglePolygon,
+        arvo: bool,
+    },
+    Projected(ProjectedPolygon),
 }
 
 impl DirectionSampler {
@@ -325,7 +260,15 @@ impl DirectionSampler {
                 }
             }
             Self::Rectangle(r) => r.sample(u),
-            Self::Fan(f) => f.sample(u),
+            Self::Triangle(t) => t.sample(u),
+            Self::Polygon { sampler, arvo } => {
+                if *arvo {
+                    sampler.sample_arvo(u)
+                } else {
+                    sampler.sample(u)
+                }
+            }
+            Self::Projected(p) => p.sample(u),
         }
     }
 
@@ -334,7 +277,9 @@ impl DirectionSampler {
         match self {
             Self::Cone(c) => c.cone.pdf(c.frame.to_local(w)),
             Self::Rectangle(r) => r.pdf(w),
-            Self::Fan(f) => f.pdf(w),
+            Self::Triangle(t) => t.pdf(w),
+            Self::Polygon { sampler, .. } => sampler.pdf(w),
+            Self::Projected(p) => p.pdf(w),
         }
     }
 }
@@ -375,6 +320,34 @@ fn bounding_cone(
     }
 }
 
+/// The polygon of a polygonal shape (triangle, rectangle, polygon).
+fn as_polygon(shape: &Shape) -> Result<Polygon> {
+    match shape {
+        Shape::Polygon(q) => Ok(q.clone()),
+        other => Polygon::new(other.polygon_vertices().unwrap_or_default()),
+    }
+}
+
+/// Projected-solid-angle sampling of a polygonal emitter; `None` when it lies wholly
+/// below the receiver's horizon (it then contributes nothing).
+fn projected_sampler(r: &Receiver, shape: &Shape) -> Result<Option<LightSampler>> {
+    if matches!(shape, Shape::Disk(_) | Shape::Sphere(_)) {
+        return Err(Error::not_applicable(
+            "projected-solid-angle",
+            format!("a {} is not a polygon", shape.name()),
+        ));
+    }
+    let poly = as_polygon(shape)?;
+    match ProjectedPolygon::new(r.point(), r.normal(), &poly) {
+        Ok(s) => Ok(Some(LightSampler::Direction {
+            sampler: DirectionSampler::Projected(s),
+            test_hit: false,
+        })),
+        Err(Error::Invalid { field, .. }) if field == "polygon" => Ok(None),
+        Err(e) => Err(e),
+    }
+}
+
 fn area_sampler(p: DVec3, shape: &Shape) -> Result<AreaSampler> {
     Ok(match shape {
         Shape::Triangle(t) => AreaSampler::Triangle(*t),
@@ -396,9 +369,12 @@ fn solid_angle_sampler(p: DVec3, shape: &Shape, arvo: bool) -> Result<LightSampl
         Shape::Rectangle(r) if !arvo => {
             return exact(DirectionSampler::Rectangle(SphericalRectangle::new(p, r)?));
         }
+        Shape::Triangle(t) if !arvo => {
+            return exact(DirectionSampler::Triangle(SphericalTriangle::new(p, t)?));
+        }
         Shape::Triangle(_) | Shape::Polygon(_) | Shape::Rectangle(_) => {
-            let v = shape.polygon_vertices().unwrap_or_default();
-            return exact(DirectionSampler::Fan(TriangleFan::new(p, &v, arvo)?));
+            let sampler = SolidAnglePolygon::new(p, &as_polygon(shape)?)?;
+            return exact(DirectionSampler::Polygon { sampler, arvo });
         }
         _ if arvo => {
             return Err(Error::not_applicable(
@@ -476,6 +452,7 @@ impl LightEstimator {
                 }
                 Some(l * ci / s.pdf)
             }
+            LightSampler::Nothing => Some(0.0),
         }
     }
 }
@@ -553,7 +530,7 @@ impl SampleEstimator for MisEstimator {
 fn light_pdf(e: &SampledEmitter, w: DVec3) -> f64 {
     match &e.sampler {
         LightSampler::Direction { sampler, .. } => sampler.pdf(w),
-        LightSampler::Area(_) => 0.0,
+        LightSampler::Area(_) | LightSampler::Nothing => 0.0,
     }
 }
 
@@ -634,11 +611,13 @@ pub fn build_sample_estimator(
                     .map_err(|err| err.prefixed(&format!("emitter[{i}]")))
             })?,
         })),
-        EstimatorKind::ProjectedSolidAngle => {
-            Err(Error::not_applicable(kind.name(), "not available yet"))
-        }
+        EstimatorKind::ProjectedSolidAngle => Ok(Box::new(light(&|i, e| {
+            projected_sampler(&receiver, e.shape())
+                .map(|s| s.unwrap_or(LightSampler::Nothing))
+                .map_err(|err| err.prefixed(&format!("emitter[{i}]")))
+        })?)),
         EstimatorKind::QuadratureMidpoint | EstimatorKind::QuadratureGauss => Err(
-            Error::not_applicable(kind.name(), "a deterministic rule: use build_work"),
+            Error::not_applicable(kind.name(), "a deterministic rule: use build_quadrature"),
         ),
     }
 }

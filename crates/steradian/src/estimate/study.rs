@@ -2,9 +2,7 @@
 //! The CLI's `converge` / `compare` and the app's charts call exactly these.
 
 use super::estimators::{EstimatorKind, build_quadrature, build_sample_estimator};
-use super::runs::{
-    CompareRow, ConvergeJob, PointSource, Row, Work, compare_one, levels,
-};
+use super::runs::{CompareRow, ConvergeJob, PointSource, Row, Work, compare_one, levels};
 use crate::error::{Error, Result};
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
@@ -102,7 +100,11 @@ pub fn converge_job(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
     if samples < kind.min_samples() {
         return Err(Error::invalid(
             "--samples",
-            format!("must be >= {} for {} (got {samples})", kind.min_samples(), kind.name()),
+            format!(
+                "must be >= {} for {} (got {samples})",
+                kind.min_samples(),
+                kind.name()
+            ),
         ));
     }
     check_points(kind, points, samples)?;

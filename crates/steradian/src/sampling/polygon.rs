@@ -96,6 +96,17 @@ impl SolidAnglePolygon {
         }
     }
 
+    /// Uniform direction as [`SolidAnglePolygon::sample`] but with Arvo's 1995 map in
+    /// the chosen triangle (the `spherical-triangle-arvo` estimator); pdf = 1/Ω.
+    #[must_use]
+    pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
+        let (k, u0) = pick(&self.cdf, u[0]);
+        DirectionSample {
+            dir: self.triangles[k].sample_arvo([u0, u[1]]).dir,
+            pdf: 1.0 / self.solid_angle,
+        }
+    }
+
     /// The pdf: 1/Ω inside the polygon's spherical image, 0 outside.
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
