@@ -38,8 +38,12 @@ fn deterministic_and_splittable() {
         );
     }
     assert!(
-        PointSet::Sobol.generator(0, 0, 0, 1 << 17).is_err(),
-        "sobol limit"
+        PointSet::Sobol.generator(0, 0, 0, 1 << 20).is_ok(),
+        "sobol takes a million points"
+    );
+    assert!(
+        PointSet::Sobol.generator(0, 0, 0, (1 << 32) + 1).is_err(),
+        "sobol limit 2^32"
     );
     assert!(PointSet::Random.generator(0, 0, 0, 0).is_err(), "n = 0");
 }

@@ -51,19 +51,30 @@ pub fn accumulate_range<F>(acc: &mut Welford, start: u64, end: u64, sample: &F)
 where
     F: Fn(u64) -> Option<f64> + Sync,
 {
-    debug_assert!(start.is_multiple_of(CHUNK), "chunk-aligned start");
-    let first = start / CHUNK;
-    let last = end.div_ceil(CHUNK);
-    let run_chunk = |c: u64| {
+    accumulate_chunks(acc, start, end, &|lo, hi| {
         let mut w = Welford::new();
-        for i in (c * CHUNK).max(start)..((c + 1) * CHUNK).min(end) {
+        for i in lo..hi {
             match sample(i) {
                 Some(x) => w.push(x),
                 None => w.push_zero_pdf(),
             }
         }
         w
-    };
+    });
+}
+
+/// Like [`accumulate_range`], with the work of one chunk given whole:
+/// `chunk(lo, hi)` returns the accumulator of samples `lo..hi` (at most [`CHUNK`] of
+/// them, `lo` a multiple of [`CHUNK`]), so that a caller can generate a chunk's points
+/// sequentially. Chunks are merged in index order.
+pub fn accumulate_chunks<F>(acc: &mut Welford, start: u64, end: u64, chunk: &F)
+where
+    F: Fn(u64, u64) -> Welford + Sync,
+{
+    debug_assert!(start.is_multiple_of(CHUNK), "chunk-aligned start");
+    let first = start / CHUNK;
+    let last = end.div_ceil(CHUNK);
+    let run_chunk = |c: u64| chunk((c * CHUNK).max(start), ((c + 1) * CHUNK).min(end));
     #[cfg(feature = "parallel")]
     let parts: Vec<Welford> = {
         use rayon::prelude::*;

@@ -5,7 +5,7 @@
 //! background thread) and the web app (a time slice per frame, no threads). Results do
 //! not depend on how the work was sliced or on the thread count.
 
-use super::engine::{CHUNK, accumulate_range};
+use super::engine::{CHUNK, accumulate_chunks};
 use super::stats::{Welford, log_log_slope};
 use crate::error::{Error, Result};
 use web_time::Instant;
@@ -18,9 +18,9 @@ pub const MAX_RUNS: u32 = 4096;
 
 /// The 2-D points one Monte Carlo sample uses, for one run.
 pub trait PointSource: Sync {
-    /// Point number `index` of the run in dimension `dim` (each dimension a 2-D point in
-    /// [0, 1)²).
-    fn point(&self, index: u64, dim: usize) -> [f64; 2];
+    /// Fills `out` with points `start..start + out.len()` of the run in dimension `dim`
+    /// (each dimension a sequence of 2-D points in [0, 1)²).
+    fn fill(&self, dim: usize, start: u64, out: &mut [[f64; 2]]);
 }
 
 /// A Monte Carlo estimator of E prepared for a scene: one sample's contribution from
@@ -45,14 +45,27 @@ pub fn run_range(
     end: u64,
 ) {
     let dims = est.dims().min(MAX_DIMS);
-    let f = |i: u64| {
-        let mut buf = [[0.0; 2]; MAX_DIMS];
-        for (d, b) in buf.iter_mut().enumerate().take(dims) {
-            *b = pts.point(i, d);
+    let chunk = |lo: u64, hi: u64| {
+        let len = (hi - lo) as usize;
+        // Points laid out dimension-major: buf[d * len + k] is point lo + k of dim d.
+        let mut buf = vec![[0.0; 2]; dims * len];
+        for d in 0..dims {
+            pts.fill(d, lo, &mut buf[d * len..(d + 1) * len]);
         }
-        est.sample(&buf[..dims])
+        let mut u = [[0.0; 2]; MAX_DIMS];
+        let mut w = Welford::new();
+        for k in 0..len {
+            for d in 0..dims {
+                u[d] = buf[d * len + k];
+            }
+            match est.sample(&u[..dims]) {
+                Some(x) => w.push(x),
+                None => w.push_zero_pdf(),
+            }
+        }
+        w
     };
-    accumulate_range(acc, start, end, &f);
+    accumulate_chunks(acc, start, end, &chunk);
 }
 
 /// One row of a convergence study: R independent runs of N samples each.
@@ -429,11 +442,13 @@ mod tests {
         z ^ (z >> 31)
     }
     impl PointSource for Hashed {
-        fn point(&self, index: u64, dim: usize) -> [f64; 2] {
-            let h = mix(self.0 ^ mix(index ^ mix(dim as u64)));
-            let a = (h >> 11) as f64 / (1u64 << 53) as f64;
-            let b = (mix(h) >> 11) as f64 / (1u64 << 53) as f64;
-            [a, b]
+        fn fill(&self, dim: usize, start: u64, out: &mut [[f64; 2]]) {
+            for (k, o) in out.iter_mut().enumerate() {
+                let h = mix(self.0 ^ mix((start + k as u64) ^ mix(dim as u64)));
+                let a = (h >> 11) as f64 / (1u64 << 53) as f64;
+                let b = (mix(h) >> 11) as f64 / (1u64 << 53) as f64;
+                *o = [a, b];
+            }
         }
     }
     /// Estimates ∫∫ (u + v) du dv = 1.

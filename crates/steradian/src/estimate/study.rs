@@ -34,8 +34,10 @@ pub fn point_set(name: &str) -> Result<PointSet> {
 struct RunPoints(Vec<Points>);
 
 impl PointSource for RunPoints {
-    fn point(&self, index: u64, dim: usize) -> [f64; 2] {
-        self.0[dim].point(index)
+    fn fill(&self, dim: usize, start: u64, out: &mut [[f64; 2]]) {
+        for (o, p) in out.iter_mut().zip(self.0[dim].iter_from(start)) {
+            *o = p;
+        }
     }
 }
 

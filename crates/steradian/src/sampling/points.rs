@@ -27,15 +27,18 @@ pub enum PointSet {
     /// RMSE ∝ N^(−3/4) across an edge, N^(−1) on smooth integrands.
     Jittered,
     /// Sobol' points with Owen scrambling and nested uniform index shuffling (Burley
-    /// 2020, the `sobol_burley` crate), scramble seed = hash(seed, run), dimensions
-    /// 2·dim and 2·dim + 1. For n a power of two the first n points are a (0, m, 2)-net.
-    /// At most 2¹⁶ points, 24 bits per coordinate (the crate's f32 output).
+    /// 2020, "Practical Hash-based Owen Scrambling", JCGT 9(4)): the 2-D (0, 2)-sequence
+    /// of Sobol's first two dimensions in 32-bit precision, each coordinate and the index
+    /// scrambled with seeds from hash(seed, run, dim), so that the pairs of different
+    /// dimensions are independent randomisations (padding). For n a power of two the
+    /// first n points are a (0, m, 2)-net. Up to 2³² points, 32 bits per coordinate (the
+    /// `sobol_burley` crate stops at 2¹⁶ points and 24 bits, too few for 10⁶-sample runs).
     /// RMSE up to N^(−3/2) on smooth integrands.
     Sobol,
 }
 
-/// The largest n for [`PointSet::Sobol`] (the `sobol_burley` index limit).
-pub const SOBOL_MAX_POINTS: u64 = 1 << 16;
+/// The largest n for [`PointSet::Sobol`] (32-bit indices).
+pub const SOBOL_MAX_POINTS: u64 = 1 << 32;
 
 /// The largest n for [`PointSet::Jittered`] (the grid must fit the 32-bit permutation).
 pub const JITTERED_MAX_POINTS: u64 = 1 << 30;
@@ -106,8 +109,7 @@ impl PointSet {
     /// The generator of the n points of run `run` with seed `seed` for pair `dim`.
     ///
     /// # Errors
-    /// `n: must be > 0`; `n: at most 65536 for sobol`; `n: at most 2^30 for jittered`;
-    /// `dim: too large for sobol` (dim ≥ 128).
+    /// `n: must be > 0`; `n: at most 2^32 for sobol`; `n: at most 2^30 for jittered`.
     ///
     /// ```
     /// use steradian::sampling::points::PointSet;
@@ -139,10 +141,7 @@ impl PointSet {
             }
             Self::Sobol => {
                 if n > SOBOL_MAX_POINTS {
-                    return Err(Error::invalid("n", "at most 65536 for sobol"));
-                }
-                if 2 * u64::from(dim) + 1 >= u64::from(sobol_burley::NUM_DIMENSIONS) {
-                    return Err(Error::invalid("dim", "too large for sobol"));
+                    return Err(Error::invalid("n", "at most 2^32 for sobol"));
                 }
             }
         }
@@ -152,7 +151,7 @@ impl PointSet {
             n,
             m,
             key: k,
-            sobol_seed: (mix(seed ^ mix(run)) >> 32) as u32,
+            sobol_seed: mix(k ^ 0x005b_0b01),
             dim,
         })
     }
@@ -165,7 +164,7 @@ pub struct Points {
     n: u64,
     m: u64,
     key: u64,
-    sobol_seed: u32,
+    sobol_seed: u64,
     dim: u32,
 }
 
@@ -203,11 +202,12 @@ impl Points {
     }
 
     fn sobol(&self, i: u64) -> [f64; 2] {
-        let i = i as u32;
-        [
-            f64::from(sobol_burley::sample(i, 2 * self.dim, self.sobol_seed)),
-            f64::from(sobol_burley::sample(i, 2 * self.dim + 1, self.sobol_seed)),
-        ]
+        // i < n ≤ 2³² (checked by the generator).
+        let s = self.sobol_seed;
+        let index = nested_uniform_scramble(i as u32, s as u32);
+        let x = nested_uniform_scramble(index.reverse_bits(), (s >> 32) as u32);
+        let y = nested_uniform_scramble(sobol_dim1(index), mix(s) as u32);
+        [to_unit_32(x), to_unit_32(y)]
     }
 
     fn point_from_stream(&self, i: u64, rng: &mut Pcg64) -> [f64; 2] {
@@ -243,4 +243,41 @@ impl Points {
             _ => self.point_from_stream(i, &mut rng),
         })
     }
+}
+
+/// Sobol's second dimension: the XOR of the generator-matrix columns vₖ for the set bits
+/// of `i`, with v₀ = 2³¹ and vₖ = vₖ₋₁ ⊕ (vₖ₋₁ ≫ 1) (primitive polynomial x + 1; the
+/// first dimension is the bit reversal of i). Together they form a (0, 2)-sequence.
+fn sobol_dim1(mut i: u32) -> u32 {
+    let mut v: u32 = 1 << 31;
+    let mut x = 0;
+    while i != 0 {
+        if i & 1 == 1 {
+            x ^= v;
+        }
+        i >>= 1;
+        v ^= v >> 1;
+    }
+    x
+}
+
+/// Burley's improved Laine–Karras hash: output bit j depends only on input bits ≤ j, so
+/// on bit-reversed values it is a nested uniform (Owen) scramble.
+fn laine_karras(mut x: u32, seed: u32) -> u32 {
+    x ^= x.wrapping_mul(0x3d20_adea);
+    x = x.wrapping_add(seed);
+    x = x.wrapping_mul((seed >> 16) | 1);
+    x ^= x.wrapping_mul(0x0552_6c56);
+    x ^= x.wrapping_mul(0x53a2_2864);
+    x
+}
+
+/// Owen scramble of a 32-bit fixed-point value (Burley 2020, listing 3).
+fn nested_uniform_scramble(x: u32, seed: u32) -> u32 {
+    laine_karras(x.reverse_bits(), seed).reverse_bits()
+}
+
+/// x / 2³², in [0, 1).
+fn to_unit_32(x: u32) -> f64 {
+    f64::from(x) * (1.0 / 4_294_967_296.0)
 }
