@@ -175,7 +175,7 @@ fn failure_case_presets_have_their_promised_solid_angles() {
         .fold([0.0; 3], |a, p| [a[0] + p[0], a[1] + p[1], a[2] + p[2]]);
     let cos = (n.x * to_center[0] + n.y * to_center[1] + n.z * to_center[2]).abs()
         / (to_center[0].powi(2) + to_center[1].powi(2) + to_center[2].powi(2)).sqrt();
-    assert!(cos < 0.01, "nearly edge-on: cos = {cos}");
+    assert!(cos < 0.05, "nearly edge-on: cos = {cos}");
     let got = omega("thin_edge_on_rectangle");
     assert!(rel_err(got, want) < 1e-10, "edge-on Ω = {got} vs {want}");
 

@@ -3,6 +3,7 @@
 
 pub mod engine;
 pub mod estimators;
+pub mod failure;
 pub mod prepared;
 pub mod quadrature;
 pub mod runs;
