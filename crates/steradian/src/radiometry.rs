@@ -716,7 +716,7 @@ mod tests {
             (atan_minus_identity(y) - want).abs() < 1e-16 * want.abs(),
             "tiny y"
         );
-        assert_eq!(atan_minus_identity(0.0), 0.0, "zero");
+        assert!(atan_minus_identity(0.0) == 0.0, "zero");
     }
 
     #[test]

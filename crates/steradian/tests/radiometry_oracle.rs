@@ -54,7 +54,7 @@ fn f01_parallel_corner() {
     close(poly_e(&r, &q, true), want, 1e-12, "F01 two-sided");
     close(poly_e(&r, &reversed(&q), true), want, 1e-12, "F01 reversed");
     // point_side = back: a one-sided emitter with this order sends nothing to P.
-    assert_eq!(poly_e(&r, &q, false), 0.0, "F01 one-sided, back");
+    assert!(poly_e(&r, &q, false) == 0.0, "F01 one-sided, back");
     close(
         poly_e(&r, &reversed(&q), false),
         want,
@@ -85,7 +85,7 @@ fn f03_perpendicular() {
     let want = 0.425_649_352_551_595_9; // F03 value
     close(poly_e(&r, &q, true), want, 1e-12, "F03 two-sided");
     close(poly_e(&r, &reversed(&q), true), want, 1e-12, "F03 reversed");
-    assert_eq!(poly_e(&r, &q, false), 0.0, "F03 one-sided, back");
+    assert!(poly_e(&r, &q, false) == 0.0, "F03 one-sided, back");
     close(
         poly_e(&r, &reversed(&q), false),
         want,
@@ -119,9 +119,8 @@ fn f05_coaxial_disk() {
         1e-12,
         "F05 flipped, two-sided",
     );
-    assert_eq!(
-        disk_irradiance(&r, &back, 1.0, false).expect("E"),
-        0.0,
+    assert!(
+        disk_irradiance(&r, &back, 1.0, false).expect("E") == 0.0,
         "F05 one-sided back"
     );
     let em = Emitter::new(Shape::Disk(d), 1.0, true).expect("emitter");
@@ -210,7 +209,7 @@ fn f13_quad_straddling() {
     let want = 2.883_934_913_087_017; // F13 value
     close(poly_e(&r, &q, true), want, 1e-12, "F13");
     close(poly_e(&r, &reversed(&q), true), want, 1e-12, "F13 reversed");
-    assert_eq!(poly_e(&r, &q, false), 0.0, "F13 one-sided, back");
+    assert!(poly_e(&r, &q, false) == 0.0, "F13 one-sided, back");
     close(
         poly_e(&r, &reversed(&q), false),
         want,
@@ -233,7 +232,7 @@ fn g01_g03_g04_skies() {
     let uniform = Sky::new(SkyModel::Uniform, 1.0).expect("sky");
     close(
         sky_irradiance(&uniform),
-        3.141_592_653_589_793,
+        PI, // G01 value 3.141592653589793 = pi
         1e-12,
         "G01",
     );
@@ -258,10 +257,15 @@ fn g01_g03_g04_skies() {
     .expect("sky");
     close(sky_irradiance(&half), PI, 1e-15, "cap at the horizon");
     // Sky radiance: zero below the horizon, the model above.
-    assert_eq!(sky_radiance(&cos, 0.25), 0.25, "cos model");
-    assert_eq!(sky_radiance(&cos, -0.25), 0.0, "below the horizon");
-    assert_eq!(sky_radiance(&wide, 1e-6), 2.5, "wide cap at the horizon");
-    assert_eq!(sky_radiance(&uniform, f64::NAN), 0.0, "NaN direction");
+    close(sky_radiance(&cos, 0.25), 0.25, 1e-15, "cos model");
+    assert!(sky_radiance(&cos, -0.25) == 0.0, "below the horizon");
+    close(
+        sky_radiance(&wide, 1e-6),
+        2.5,
+        1e-15,
+        "wide cap at the horizon",
+    );
+    assert!(sky_radiance(&uniform, f64::NAN) == 0.0, "NaN direction");
 }
 
 // ------------------------------------------------------- Howell's closed forms
@@ -277,7 +281,7 @@ fn howell_parallel_corner(a: f64, b: f64, c: f64) -> f64 {
 /// element opposite one end of b at distance c).
 fn howell_perpendicular(a: f64, b: f64, c: f64) -> f64 {
     let (x, y) = (a / b, c / b);
-    let s = (x * x + y * y).sqrt();
+    let s = x.hypot(y);
     ((1.0 / y).atan() - y / s * (1.0 / s).atan()) / (2.0 * PI)
 }
 
@@ -397,7 +401,7 @@ fn perpendicular_sliver_near_the_horizon() {
         v(2.0, 1.0, 0.01),
         v(2.0, 0.0, 0.01),
     ];
-    let want = 5.397_671_350_513_470_199e-6;
+    let want = 5.397_671_350_513_47e-6;
     let cond = lambert_condition(&r, &q);
     assert!(cond > 1e4, "the case is ill-conditioned ({cond})");
     close(
@@ -460,13 +464,13 @@ fn howell_sphere_cases() {
     let r = rec(DVec3::ZERO, v(th.sin(), 0.0, th.cos()));
     close(
         sphere_irradiance(&r, &s, 1.0).expect("E"),
-        2.288_233_980_546_092_577e-5,
+        2.288_233_980_546_092_6e-5,
         1e-12,
         "sphere tilt 119 deg",
     );
     // Wholly below the horizon: exactly 0.
     let r = rec(DVec3::ZERO, v(0.0, 0.0, -1.0));
-    assert_eq!(sphere_irradiance(&r, &s, 1.0).expect("E"), 0.0, "behind");
+    assert!(sphere_irradiance(&r, &s, 1.0).expect("E") == 0.0, "behind");
     // Tangent to the horizon from above: h = R, F = cos(theta)/H^2 = (1/2)/4.
     let r = rec(DVec3::ZERO, v(3.0_f64.sqrt(), 0.0, 1.0));
     close(

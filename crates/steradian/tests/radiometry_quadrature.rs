@@ -404,16 +404,14 @@ fn edge_exactly_on_the_horizon() {
     // A polygon wholly on the horizon plane: nothing above it.
     let r = rec(DVec3::ZERO, DVec3::Z);
     let flat = [v(1.0, 0.0, 0.0), v(2.0, 0.0, 0.0), v(2.0, 1.0, 0.0)];
-    assert_eq!(
-        polygon_irradiance(&r, &flat, 1.0, true).expect("E"),
-        0.0,
+    assert!(
+        polygon_irradiance(&r, &flat, 1.0, true).expect("E") == 0.0,
         "flat"
     );
     // Wholly below.
     let below = [v(1.0, 0.0, -0.1), v(2.0, 0.0, -0.1), v(2.0, 1.0, -3.0)];
-    assert_eq!(
-        polygon_irradiance(&r, &below, 1.0, true).expect("E"),
-        0.0,
+    assert!(
+        polygon_irradiance(&r, &below, 1.0, true).expect("E") == 0.0,
         "below"
     );
 }
@@ -434,9 +432,8 @@ fn receiver_in_the_light_plane() {
     }
     // P on the light itself: the integrand's |cosθo| vanishes, E = 0.
     let r = rec(v(1.5, 0.5, 0.0), v(0.3, 0.0, 1.0));
-    assert_eq!(
-        polygon_irradiance(&r, &q, 1.0, true).expect("E"),
-        0.0,
+    assert!(
+        polygon_irradiance(&r, &q, 1.0, true).expect("E") == 0.0,
         "on the light"
     );
     // Moved to a generic frame the plane holds P only to rounding: still E ≈ 0 outside.
@@ -611,9 +608,8 @@ fn disks_nearly_edge_on_and_near_the_rim() {
     // P in the disk plane: E = 0.
     let r = rec(v(3.0, 0.0, 0.0), v(-1.0, 0.0, 0.3));
     let d = Disk::new(DVec3::ZERO, DVec3::Z, 1.0).expect("disk");
-    assert_eq!(
-        disk_irradiance(&r, &d, 1.0, true).expect("E"),
-        0.0,
+    assert!(
+        disk_irradiance(&r, &d, 1.0, true).expect("E") == 0.0,
         "in plane"
     );
     // Receiver 1e-3 above a huge disk: E → πL.
