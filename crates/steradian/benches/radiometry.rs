@@ -9,7 +9,8 @@ use steradian::radiometry::{disk_irradiance, polygon_irradiance, sphere_irradian
 
 fn bench(c: &mut Criterion) {
     let up = Receiver::new(DVec3::ZERO, DVec3::Z).expect("receiver");
-    let tilted = Receiver::new(DVec3::ZERO, DVec3::new(0.8, 0.1, 0.6)).expect("receiver");
+    // Tilted so that the horizon cuts the disk and the sphere below.
+    let tilted = Receiver::new(DVec3::ZERO, DVec3::new(1.0, 0.0, 0.2)).expect("receiver");
     // Unit square centred at (0, 0, 1) facing down (the reference scene).
     let square = [
         DVec3::new(-0.5, -0.5, 1.0),

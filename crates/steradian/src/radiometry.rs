@@ -208,6 +208,20 @@ fn exact_rescale(s: f64) -> f64 {
     }
 }
 
+/// atan2(y, x) for y ≥ 0 (an angle in [0, π]) through one `atan` of a ratio of at most
+/// 1 in magnitude: as accurate as atan2 and faster (the octant is chosen by comparison).
+#[inline]
+fn angle_from(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    if x >= y {
+        (y / x).atan()
+    } else if x > -y {
+        FRAC_PI_2 - (x / y).atan()
+    } else {
+        PI + (y / x).atan()
+    }
+}
+
 /// Running Lambert sum Σ Γᵢ n·unit(vᵢ × vᵢ₊₁) over the edges of a (clipped) polygon,
 /// together with the area vector C = Σ vᵢ × vᵢ₊₁ (twice the area vector of the polygon
 /// seen from P) and one vertex, for the side test.
@@ -238,7 +252,7 @@ impl LambertSum {
         }
         let len = c.length();
         if len > 0.0 {
-            let gamma = len.atan2(v.dot(v_next));
+            let gamma = angle_from(len, v.dot(v_next));
             self.sum += gamma * self.n.dot(c) / len;
         }
     }
@@ -717,6 +731,28 @@ mod tests {
             "tiny y"
         );
         assert!(atan_minus_identity(0.0) == 0.0, "zero");
+    }
+
+    #[test]
+    fn angle_from_matches_atan2() {
+        let mut worst = 0.0_f64;
+        for i in 0..=2000 {
+            let t = f64::from(i) * std::f64::consts::PI / 2000.0;
+            for r in [1e-300, 1.0, 1e300] {
+                let (y, x) = (r * t.sin(), r * t.cos());
+                let (a, b) = (angle_from(y, x), y.atan2(x));
+                worst = worst.max((a - b).abs() / b.max(f64::MIN_POSITIVE));
+            }
+        }
+        assert!(
+            worst < 4.0 * f64::EPSILON,
+            "worst relative difference {worst:e}"
+        );
+        assert!(angle_from(0.0, 1.0) == 0.0, "zero angle");
+        assert!(
+            (angle_from(0.0, -1.0) - std::f64::consts::PI).abs() < 1e-16,
+            "straight angle"
+        );
     }
 
     #[test]

@@ -390,6 +390,26 @@ fn straddling_quad_needs_clipping() {
 }
 
 #[test]
+fn many_sided_polygon_straddling() {
+    // A 40-gon (more vertices than any fixed buffer would hold) in a tilted plane, cut by
+    // the horizon.
+    let poly: Vec<DVec3> = (0..40)
+        .map(|i| {
+            let a = f64::from(i) * 2.0 * PI / 40.0;
+            moved(v(1.5 * a.cos(), 1.5 * a.sin(), 1.0))
+        })
+        .collect();
+    let p = moved(v(0.3, 0.2, 0.0));
+    let n = moved(v(0.9, 0.0, 0.3)) - moved(DVec3::ZERO);
+    check_poly(p, n, &poly, 1e-12, "40-gon");
+    let r = rec(p, n);
+    assert!(
+        clip_to_horizon(&r, &poly).len() <= 41,
+        "at most n + 1 vertices"
+    );
+}
+
+#[test]
 fn edge_exactly_on_the_horizon() {
     let q = [
         v(0.5, -1.0, 0.0),
