@@ -3,6 +3,7 @@
 use crate::output::{Table, json, num};
 use crate::study_args::{Common, csv_num};
 use serde::Serialize;
+use std::fmt::Write as _;
 use steradian::estimate::study;
 
 /// Arguments of `steradian compare`.
@@ -75,8 +76,9 @@ pub fn run(args: &Args) -> Result<String, String> {
             "estimator,points,mean,rmse,variance_per_sample,ns_per_sample,efficiency,ms_to_rel_1e-3\n",
         );
         for r in &out {
-            s.push_str(&format!(
-                "{},{},{},{},{},{},{},{}\n",
+            let _ = writeln!(
+                s,
+                "{},{},{},{},{},{},{},{}",
                 r.estimator,
                 r.points,
                 csv_num(Some(r.mean)),
@@ -85,7 +87,7 @@ pub fn run(args: &Args) -> Result<String, String> {
                 csv_num(Some(r.ns_per_sample)),
                 csv_num(Some(r.efficiency)),
                 csv_num(r.ms_to_rel_1e3),
-            ));
+            );
         }
         return Ok(s);
     }

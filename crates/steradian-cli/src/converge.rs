@@ -3,6 +3,7 @@
 use crate::output::{Table, json, num};
 use crate::study_args::{Common, csv_num};
 use serde::Serialize;
+use std::fmt::Write as _;
 use steradian::estimate::estimators::EstimatorKind;
 use steradian::estimate::study::{self, Spec};
 
@@ -89,8 +90,9 @@ pub fn run(args: &Args) -> Result<String, String> {
     if args.common.csv {
         let mut out = String::from("samples,mean,std_error,rmse,rel_rmse,nonfinite,seconds\n");
         for r in &rows {
-            out.push_str(&format!(
-                "{},{},{},{},{},{},{}\n",
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{},{},{}",
                 r.samples,
                 csv_num(Some(r.mean)),
                 csv_num(Some(r.std_error)),
@@ -98,7 +100,7 @@ pub fn run(args: &Args) -> Result<String, String> {
                 csv_num(Some(r.rel_rmse)),
                 r.nonfinite,
                 csv_num(Some(r.seconds)),
-            ));
+            );
         }
         return Ok(out);
     }

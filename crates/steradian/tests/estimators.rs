@@ -146,8 +146,7 @@ fn one(scene: &Scene, kind: EstimatorKind, n: u64) -> Row {
     // A single level of n samples and one run.
     let work = study::work(scene, kind, PointSet::Random, 99).unwrap();
     let reference = study::reference(scene).unwrap();
-    let mut job =
-        steradian::estimate::runs::ConvergeJob::new(work, reference, vec![n], 1).unwrap();
+    let mut job = steradian::estimate::runs::ConvergeJob::new(work, reference, vec![n], 1).unwrap();
     job.step(u64::MAX).unwrap()[0]
 }
 
@@ -215,7 +214,10 @@ fn theta_phi_naive_is_biased_by_its_analytic_bias() {
             r.std_error
         );
         let exact = study::reference(&scene).unwrap();
-        assert!((r.mean - exact).abs() > 100.0 * r.std_error, "visibly biased");
+        assert!(
+            (r.mean - exact).abs() > 100.0 * r.std_error,
+            "visibly biased"
+        );
     }
 }
 
@@ -234,7 +236,11 @@ fn random_points_converge_at_minus_one_half() {
     ] {
         let rows = run(&scene, kind, PointSet::Random, 1 << 14, 32);
         let s = slope(&rows[4..]);
-        assert!((-0.6..=-0.4).contains(&s), "{} random slope {s}", kind.name());
+        assert!(
+            (-0.6..=-0.4).contains(&s),
+            "{} random slope {s}",
+            kind.name()
+        );
     }
 }
 
@@ -304,9 +310,19 @@ fn hemisphere_sampling_misses_a_light_of_one_microsteradian() {
     );
     let last = rows.last().unwrap();
     assert!(last.rel_rmse > 0.5, "hemisphere rel RMSE {}", last.rel_rmse);
-    let good = run(&scene, EstimatorKind::SolidAngle, PointSet::Random, 100_000, 8);
+    let good = run(
+        &scene,
+        EstimatorKind::SolidAngle,
+        PointSet::Random,
+        100_000,
+        8,
+    );
     let last = good.last().unwrap();
-    assert!(last.rel_rmse < 1e-3, "solid-angle rel RMSE {}", last.rel_rmse);
+    assert!(
+        last.rel_rmse < 1e-3,
+        "solid-angle rel RMSE {}",
+        last.rel_rmse
+    );
     assert_eq!(last.nonfinite, 0, "finite");
 }
 
@@ -316,12 +332,23 @@ fn a_light_grazing_the_horizon_wastes_solid_angle_samples_but_not_projected_ones
     let exact = study::reference(&scene).unwrap();
     let sa = one(&scene, EstimatorKind::SolidAngle, 1 << 16);
     let proj = one(&scene, EstimatorKind::ProjectedSolidAngle, 1 << 16);
-    assert!((sa.mean - exact).abs() < 4.5 * sa.std_error, "solid-angle unbiased");
+    assert!(
+        (sa.mean - exact).abs() < 4.5 * sa.std_error,
+        "solid-angle unbiased"
+    );
     // Half the light is below the horizon: its solid-angle samples count zero, so the
     // variance per sample is far from zero, while projected sampling is exact.
     let var = |r: &Row| r.std_error * r.std_error * r.samples as f64;
-    assert!(var(&sa) > 1e-3 * exact * exact, "solid-angle variance {}", var(&sa));
-    assert!(var(&proj) < 1e-20 * exact * exact, "projected variance {}", var(&proj));
+    assert!(
+        var(&sa) > 1e-3 * exact * exact,
+        "solid-angle variance {}",
+        var(&sa)
+    );
+    assert!(
+        var(&proj) < 1e-20 * exact * exact,
+        "projected variance {}",
+        var(&proj)
+    );
     assert!((proj.mean - exact).abs() < 1e-12 * exact, "projected exact");
 }
 
@@ -339,9 +366,15 @@ fn the_pole_in_theta_phi_zenith_light_is_weighted_2_over_alpha_when_sin_is_forgo
         );
     let scene = Scene::from_toml_str(&text).unwrap();
     let exact = study::reference(&scene).unwrap();
-    assert!((exact - PI * alpha.sin().powi(2)).abs() < 1e-12 * exact, "disk E");
+    assert!(
+        (exact - PI * alpha.sin().powi(2)).abs() < 1e-12 * exact,
+        "disk E"
+    );
     let good = one(&scene, EstimatorKind::ThetaPhi, 1 << 18);
-    assert!((good.mean - exact).abs() < 4.5 * good.std_error, "theta-phi unbiased");
+    assert!(
+        (good.mean - exact).abs() < 4.5 * good.std_error,
+        "theta-phi unbiased"
+    );
     assert_eq!(good.nonfinite, 0, "no NaN at the pole");
     let naive = one(&scene, EstimatorKind::ThetaPhiNaive, 1 << 18);
     let limit = 2.0 * PI * alpha.sin();
@@ -399,7 +432,10 @@ fn pbrt_fallback_area_points_with_pdf_one_over_omega_are_biased_by_64_percent_an
         m += h / r * dx;
     }
     let predicted = om * (m / (b - a)) / e - 1.0;
-    assert!((-0.66..=-0.62).contains(&predicted), "predicted bias {predicted}");
+    assert!(
+        (-0.66..=-0.62).contains(&predicted),
+        "predicted bias {predicted}"
+    );
     assert!(
         (bias - predicted).abs() < 0.01,
         "fallback bias {bias} vs predicted {predicted}"
@@ -427,7 +463,11 @@ fn estimators_that_do_not_apply_say_so() {
     .unwrap();
     assert!(e.to_string().contains("emitter[0]"), "{e}");
     let e = EstimatorKind::from_name("nope").unwrap_err();
-    assert_eq!(e.field(), "--estimator", "unknown estimator names the argument");
+    assert_eq!(
+        e.field(),
+        "--estimator",
+        "unknown estimator names the argument"
+    );
 }
 
 #[test]
@@ -450,7 +490,17 @@ fn results_are_bit_identical_whatever_the_thread_count() {
     let a = go(1);
     let b = go(2);
     for (x, y) in a.rows.iter().zip(&b.rows) {
-        assert_eq!(x.mean.to_bits(), y.mean.to_bits(), "mean at N = {}", x.samples);
-        assert_eq!(x.rmse.to_bits(), y.rmse.to_bits(), "rmse at N = {}", x.samples);
+        assert_eq!(
+            x.mean.to_bits(),
+            y.mean.to_bits(),
+            "mean at N = {}",
+            x.samples
+        );
+        assert_eq!(
+            x.rmse.to_bits(),
+            y.rmse.to_bits(),
+            "rmse at N = {}",
+            x.samples
+        );
     }
 }
