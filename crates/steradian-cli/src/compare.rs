@@ -12,7 +12,7 @@ pub struct Args {
     #[command(flatten)]
     common: Common,
     /// Samples per run (quadrature: nodes).
-    #[arg(long, default_value_t = 16_384)]
+    #[arg(long, default_value_t = 16_384, allow_negative_numbers = true)]
     samples: u64,
 }
 

@@ -19,7 +19,7 @@ pub struct Args {
     #[arg(long)]
     points: Option<String>,
     /// The largest N; N doubles from 1 (or the estimator's minimum) up to it.
-    #[arg(long, default_value_t = 65_536)]
+    #[arg(long, default_value_t = 65_536, allow_negative_numbers = true)]
     samples: u64,
 }
 

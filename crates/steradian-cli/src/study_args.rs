@@ -9,13 +9,13 @@ pub struct Common {
     /// The scene file.
     pub scene: PathBuf,
     /// Independent runs (RMSE is taken over them).
-    #[arg(long, default_value_t = 8)]
+    #[arg(long, default_value_t = 8, allow_negative_numbers = true)]
     pub runs: u32,
     /// Seed of the point sets; run r uses hash(seed, r). Same seed, same output bits.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true)]
     pub seed: u64,
     /// Worker threads (default: all cores). Results do not depend on it.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub threads: Option<usize>,
     /// Print timing columns as 0, so that two runs can be compared byte for byte.
     #[arg(long)]
