@@ -13,7 +13,8 @@
 //! Methods (all f64, chosen to keep full relative accuracy where the textbook forms
 //! cancel):
 //! * triangles, polygons and rectangles: Van Oosterom–Strackee with `atan2`, the triple
-//!   product taken from edge vectors, polygons as a fan of triangles from vertex 0;
+//!   product taken from edge vectors, polygons as a fan of triangles of one sign (about
+//!   the foot of the perpendicular from P when it falls inside, else from vertex 0);
 //! * disks: Paxton's complete-elliptic-integral form (Heuman-Lambda variant) through Carlson's integrals
 //!   near the disk, and its exterior Legendre series far from it;
 //! * spheres: the cap 2π(1 − cos α) written without cancellation.
@@ -122,22 +123,69 @@ pub fn triangle(p: DVec3, t: &Triangle) -> Result<f64> {
     triangle_signed(p, t).map(f64::abs)
 }
 
-/// Signed solid angle of a convex planar polygon given by its vertices, as the sum of
-/// the Van Oosterom–Strackee angles of the fan (v₀, vᵢ, vᵢ₊₁). For a convex polygon
-/// all fan triangles have the same orientation, so the pieces have the same sign and
-/// the sum does not cancel; each piece is in (−2π, 2π) and the sum of pieces reaches
-/// 2π when the foot of P lies inside the polygon.
-fn fan_signed(p: DVec3, v: &[DVec3]) -> Result<f64> {
+/// Van Oosterom–Strackee terms of the triangle (F, vᵢ, vᵢ₊₁) seen from P, where F is the
+/// foot of the perpendicular from P and a = F − P = −h n is given directly: N = a·(b×e),
+/// e = vᵢ₊₁ − vᵢ the exact edge, D as in [`vos_terms`]. Rescaled like [`vos_terms`].
+#[inline]
+fn vos_terms_apex(a: DVec3, p: DVec3, vi: DVec3, vj: DVec3) -> (f64, f64) {
+    let (b, c) = (vi - p, vj - p);
+    let (la, lb, lc) = (a.length(), b.length(), c.length());
+    let m = la.max(lb).max(lc);
+    if m > 1e-60 && m < 1e60 {
+        let n = a.dot(b.cross(vj - vi));
+        let d = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+        (n, d)
+    } else {
+        // With F − P as the first vector, edges (vᵢ − F, vᵢ₊₁ − F) = (b − a, c − a).
+        vos_terms_scaled(a, b, c, b - a, c - a)
+    }
+}
+
+/// Signed solid angle of a convex planar polygon with unit normal `n` (the right-hand
+/// normal of the vertex order), given by its vertices.
+///
+/// * When the foot F = P − h n of the perpendicular (h = (P − v₀)·n) lies strictly
+///   inside the polygon, the sum runs over the fan (F, vᵢ, vᵢ₊₁) about F: every piece has
+///   the sign of the whole, none has P near one of its edges unless P is near an edge
+///   of the polygon itself, and the pieces add up to ±2π as P approaches the plane. (A
+///   fan from a vertex would put P over a diagonal, e.g. above the centre of a
+///   rectangle, where the VOS denominator D of both halves is O(h) formed from O(1)
+///   terms: 1e−8 above the centre of a rectangle it loses 8 digits.)
+/// * Otherwise the fan (v₀, vᵢ, vᵢ₊₁) from vertex 0: its diagonals lie inside the
+///   polygon, away from F, and all pieces have the same sign for a convex polygon.
+///
+/// Each piece is in (−2π, 2π), so there is no cancellation in the sum.
+fn fan_signed(p: DVec3, v: &[DVec3], n: DVec3) -> Result<f64> {
+    let k = v.len();
+    let h = (p - v[0]).dot(n);
+    let foot = p - h * n;
+    let strictly_inside = (0..k).all(|i| {
+        let (a, b) = (v[i], v[(i + 1) % k]);
+        (b - a).cross(foot - a).dot(n) > 0.0
+    });
     let mut sum = 0.0;
-    for i in 1..v.len() - 1 {
-        sum += vos_piece(p, v[0], v[i], v[i + 1])?;
+    if strictly_inside {
+        if h == 0.0 {
+            return Err(on_shape());
+        }
+        let a = -h * n;
+        for i in 0..k {
+            let (num, den) = vos_terms_apex(a, p, v[i], v[(i + 1) % k]);
+            sum += 2.0 * num.atan2(den);
+        }
+    } else {
+        for i in 1..k - 1 {
+            sum += vos_piece(p, v[0], v[i], v[i + 1])?;
+        }
     }
     finite_result("solid angle", sum)
 }
 
-/// Signed solid angle of a planar convex polygon, Ωs = Σᵢ Ω(v₀, vᵢ, vᵢ₊₁), in
-/// (−2π, 2π) steradians; positive when P is on the back side of the right-hand normal
-/// of the vertex order (see [`triangle_signed`] for one piece).
+/// Signed solid angle of a planar convex polygon, in (−2π, 2π) steradians; positive
+/// when P is on the back side of the right-hand normal of the vertex order. It is the
+/// sum of the Van Oosterom–Strackee angles (see [`triangle_signed`]) of a fan of
+/// triangles of one sign: about the foot F of the perpendicular from P when F is
+/// inside the polygon, Ωs = Σᵢ Ω(F, vᵢ, vᵢ₊₁), else from vertex 0, Ωs = Σᵢ Ω(v₀, vᵢ, vᵢ₊₁).
 ///
 /// ```
 /// use steradian::{geometry::Polygon, solid_angle, DVec3};
@@ -155,7 +203,7 @@ fn fan_signed(p: DVec3, v: &[DVec3]) -> Result<f64> {
 /// inside it or on its boundary.
 pub fn polygon_signed(p: DVec3, poly: &Polygon) -> Result<f64> {
     finite_vec("point", p)?;
-    fan_signed(p, poly.vertices())
+    fan_signed(p, poly.vertices(), poly.normal())
 }
 
 /// Unsigned solid angle of a planar convex polygon, in [0, 2π).
@@ -166,7 +214,7 @@ pub fn polygon(p: DVec3, poly: &Polygon) -> Result<f64> {
     polygon_signed(p, poly).map(f64::abs)
 }
 
-/// Signed solid angle of a rectangle (the fan of its two triangles, see
+/// Signed solid angle of a rectangle (as the polygon of its four vertices, see
 /// [`polygon_signed`]), in (−2π, 2π) steradians; positive when P is on the back side
 /// of unit(e₁×e₂).
 ///
@@ -182,7 +230,7 @@ pub fn polygon(p: DVec3, poly: &Polygon) -> Result<f64> {
 /// `point: must be finite`; `point: on the shape`.
 pub fn rectangle_signed(p: DVec3, r: &Rectangle) -> Result<f64> {
     finite_vec("point", p)?;
-    fan_signed(p, &r.vertices())
+    fan_signed(p, &r.vertices(), r.normal())
 }
 
 /// Unsigned solid angle of a rectangle, in [0, 2π).
