@@ -109,6 +109,7 @@ fn vos_piece(p: DVec3, v0: DVec3, v1: DVec3, v2: DVec3) -> Result<f64> {
 /// # Errors
 /// `point: must be finite`; `point: on the shape` when P lies in the triangle's plane,
 /// inside it or on its boundary.
+#[inline]
 pub fn triangle_signed(p: DVec3, t: &Triangle) -> Result<f64> {
     finite_vec("point", p)?;
     let [v0, v1, v2] = t.vertices();
