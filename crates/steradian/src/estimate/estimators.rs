@@ -13,7 +13,7 @@ use crate::error::{Error, Result};
 use crate::geometry::Polygon;
 use crate::geometry::{Receiver, Shape};
 use crate::radiometry::Emitter;
-use crate::sampling::area::{self, AreaSample, PolygonAreaSampler, SphereCapSampler};
+use crate::sampling::area::{AreaSample, PlanarAreaSampler, PolygonAreaSampler, SphereCapSampler};
 use crate::sampling::polygon::{ProjectedPolygon, SolidAnglePolygon};
 use crate::sampling::spherical_rectangle::SphericalRectangle;
 use crate::sampling::spherical_triangle::SphericalTriangle;
@@ -213,20 +213,16 @@ enum LightSampler {
 }
 
 enum AreaSampler {
-    Triangle(crate::geometry::Triangle),
-    Rectangle(crate::geometry::Rectangle),
+    Planar(PlanarAreaSampler),
     Polygon(PolygonAreaSampler),
-    Disk(crate::geometry::Disk),
     SphereCap(SphereCapSampler),
 }
 
 impl AreaSampler {
     fn sample(&self, u: [f64; 2]) -> AreaSample {
         match self {
-            Self::Triangle(t) => area::sample_triangle(u, t),
-            Self::Rectangle(r) => area::sample_rectangle(u, r),
+            Self::Planar(s) => s.sample(u),
             Self::Polygon(p) => p.sample(u),
-            Self::Disk(d) => area::sample_disk(u, d),
             Self::SphereCap(s) => s.sample(u),
         }
     }
@@ -350,10 +346,10 @@ fn projected_sampler(r: &Receiver, shape: &Shape) -> Result<Option<LightSampler>
 
 fn area_sampler(p: DVec3, shape: &Shape) -> Result<AreaSampler> {
     Ok(match shape {
-        Shape::Triangle(t) => AreaSampler::Triangle(*t),
-        Shape::Rectangle(r) => AreaSampler::Rectangle(*r),
+        Shape::Triangle(t) => AreaSampler::Planar(PlanarAreaSampler::triangle(t)),
+        Shape::Rectangle(r) => AreaSampler::Planar(PlanarAreaSampler::rectangle(r)),
         Shape::Polygon(q) => AreaSampler::Polygon(PolygonAreaSampler::new(q)),
-        Shape::Disk(d) => AreaSampler::Disk(*d),
+        Shape::Disk(d) => AreaSampler::Planar(PlanarAreaSampler::disk(d)),
         Shape::Sphere(s) => AreaSampler::SphereCap(SphereCapSampler::new(p, s)?),
     })
 }

@@ -63,15 +63,7 @@ impl AreaSample {
 /// ```
 #[must_use]
 pub fn sample_triangle(u: [f64; 2], tri: &Triangle) -> AreaSample {
-    let [a, b, c] = tri.vertices();
-    let su = u[0].max(0.0).sqrt();
-    let b1 = u[1] * su;
-    let b2 = su - b1; // = (1 − u₁)√u₀
-    AreaSample {
-        point: a + b1 * (b - a) + b2 * (c - a),
-        normal: tri.normal(),
-        pdf: 1.0 / tri.area(),
-    }
+    PlanarAreaSampler::triangle(tri).sample(u)
 }
 
 /// The area pdf of [`sample_triangle`]: 1/A on the triangle (not checked: any point).
@@ -120,12 +112,7 @@ pub fn invert_triangle(x: DVec3, tri: &Triangle) -> Option<[f64; 2]> {
 /// ```
 #[must_use]
 pub fn sample_rectangle(u: [f64; 2], rect: &Rectangle) -> AreaSample {
-    let [e1, e2] = rect.edges();
-    AreaSample {
-        point: rect.corner() + u[0] * e1 + u[1] * e2,
-        normal: rect.normal(),
-        pdf: 1.0 / rect.area(),
-    }
+    PlanarAreaSampler::rectangle(rect).sample(u)
 }
 
 /// The area pdf of [`sample_rectangle`], 1/A.
@@ -163,12 +150,96 @@ pub fn invert_rectangle(x: DVec3, rect: &Rectangle) -> Option<[f64; 2]> {
 /// ```
 #[must_use]
 pub fn sample_disk(u: [f64; 2], disk: &Disk) -> AreaSample {
-    let f = Frame::from_unit_normal(disk.normal());
-    let p = sample_concentric_disk(u) * disk.radius();
-    AreaSample {
-        point: disk.center() + p.x * f.t + p.y * f.b,
-        normal: disk.normal(),
-        pdf: 1.0 / disk.area(),
+    PlanarAreaSampler::disk(disk).sample(u)
+}
+
+/// Uniform area sampling of a triangle, rectangle or disk with everything that does
+/// not depend on u (edges, unit normal, pdf 1/A, the disk's frame) computed once, for
+/// estimators that draw many samples from one emitter. Same maps and pdfs as
+/// [`sample_triangle`], [`sample_rectangle`] and [`sample_disk`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanarAreaSampler {
+    origin: DVec3,
+    e1: DVec3,
+    e2: DVec3,
+    normal: DVec3,
+    pdf: f64,
+    map: PlanarMap,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum PlanarMap {
+    /// b₁ = u₁√u₀, b₂ = (1 − u₁)√u₀ on the edges e₁, e₂ from `origin`.
+    Triangle,
+    /// origin + u₀e₁ + u₁e₂.
+    Parallelogram,
+    /// Concentric disk map in the frame (e₁, e₂) = R·(t, b).
+    Disk,
+}
+
+impl PlanarAreaSampler {
+    /// The sampler of a triangle: pdf = 1/A.
+    #[must_use]
+    pub fn triangle(tri: &Triangle) -> Self {
+        let [a, b, c] = tri.vertices();
+        Self {
+            origin: a,
+            e1: b - a,
+            e2: c - a,
+            normal: tri.normal(),
+            pdf: 1.0 / tri.area(),
+            map: PlanarMap::Triangle,
+        }
+    }
+
+    /// The sampler of a rectangle: pdf = 1/(|e₁||e₂|).
+    #[must_use]
+    pub fn rectangle(rect: &Rectangle) -> Self {
+        let [e1, e2] = rect.edges();
+        Self {
+            origin: rect.corner(),
+            e1,
+            e2,
+            normal: rect.normal(),
+            pdf: 1.0 / rect.area(),
+            map: PlanarMap::Parallelogram,
+        }
+    }
+
+    /// The sampler of a disk: pdf = 1/(πR²).
+    #[must_use]
+    pub fn disk(disk: &Disk) -> Self {
+        let f = Frame::from_unit_normal(disk.normal());
+        Self {
+            origin: disk.center(),
+            e1: f.t * disk.radius(),
+            e2: f.b * disk.radius(),
+            normal: disk.normal(),
+            pdf: 1.0 / disk.area(),
+            map: PlanarMap::Disk,
+        }
+    }
+
+    /// A uniform point, the shape's unit normal, pdf = 1/A.
+    #[must_use]
+    pub fn sample(&self, u: [f64; 2]) -> AreaSample {
+        let (a, b) = match self.map {
+            PlanarMap::Triangle => {
+                let su = u[0].max(0.0).sqrt();
+                let b1 = u[1] * su;
+                (b1, su - b1) // b₂ = (1 − u₁)√u₀
+            }
+            PlanarMap::Parallelogram => (u[0], u[1]),
+            PlanarMap::Disk => {
+                let p = sample_concentric_disk(u);
+                (p.x, p.y)
+            }
+        };
+        AreaSample {
+            point: self.origin + a * self.e1 + b * self.e2,
+            normal: self.normal,
+            pdf: self.pdf,
+        }
     }
 }
 
