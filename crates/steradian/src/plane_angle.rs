@@ -207,7 +207,11 @@ mod tests {
             .collect();
         let spread = angles.iter().copied().fold(f64::MIN, f64::max)
             - angles.iter().copied().fold(f64::MAX, f64::min);
-        assert!((outside.covered - spread).abs() < 1e-14, "covered {}", outside.covered);
+        assert!(
+            (outside.covered - spread).abs() < 1e-14,
+            "covered {}",
+            outside.covered
+        );
     }
 
     #[test]
@@ -220,9 +224,17 @@ mod tests {
             DVec2::new(0.0, 2.0),
         ];
         let s = polyline(DVec2::ZERO, &pts).unwrap();
-        assert!((s.covered - FRAC_PI_2).abs() < 1e-15, "covered {}", s.covered);
+        assert!(
+            (s.covered - FRAC_PI_2).abs() < 1e-15,
+            "covered {}",
+            s.covered
+        );
         let back = (2.0_f64).atan2(0.0) - 1.0_f64.atan2(1.0);
-        assert!((s.winding - (-FRAC_PI_2 + back)).abs() < 1e-15, "winding {}", s.winding);
+        assert!(
+            (s.winding - (-FRAC_PI_2 + back)).abs() < 1e-15,
+            "winding {}",
+            s.winding
+        );
         assert_eq!(s.arcs.len(), 1, "one arc");
         assert!((s.arcs[0].0 - PI / 4.0).abs() < 1e-15, "arc start");
     }
@@ -232,7 +244,11 @@ mod tests {
         // A segment crossing the +x axis, seen from the origin.
         let s = polyline(DVec2::ZERO, &[DVec2::new(1.0, -1.0), DVec2::new(1.0, 1.0)]).unwrap();
         assert_eq!(s.arcs.len(), 1, "{:?}", s.arcs);
-        assert!((s.arcs[0].0 - 7.0 * PI / 4.0).abs() < 1e-15, "start {:?}", s.arcs);
+        assert!(
+            (s.arcs[0].0 - 7.0 * PI / 4.0).abs() < 1e-15,
+            "start {:?}",
+            s.arcs
+        );
         assert!((s.arcs[0].1 - FRAC_PI_2).abs() < 1e-15, "len {:?}", s.arcs);
     }
 
@@ -244,10 +260,16 @@ mod tests {
         assert_eq!(arc(f64::NAN, 1.0).unwrap_err().field(), "s");
         let through = polyline(DVec2::ZERO, &[DVec2::new(-1.0, 0.0), DVec2::new(1.0, 0.0)]);
         assert!(
-            through.unwrap_err().to_string().contains("passes through P"),
+            through
+                .unwrap_err()
+                .to_string()
+                .contains("passes through P"),
             "P on the curve"
         );
-        assert_eq!(polyline(DVec2::ZERO, &[DVec2::X]).unwrap_err().field(), "points");
+        assert_eq!(
+            polyline(DVec2::ZERO, &[DVec2::X]).unwrap_err().field(),
+            "points"
+        );
     }
 
     #[test]
@@ -256,6 +278,10 @@ mod tests {
         let (h, d) = (1e-6, 1e3);
         let s = polyline(DVec2::ZERO, &[DVec2::new(d, -h), DVec2::new(d, h)]).unwrap();
         let exact = 2.0 * (h / d).atan();
-        assert!((s.covered - exact).abs() <= 1e-15 * exact, "covered {}", s.covered);
+        assert!(
+            (s.covered - exact).abs() <= 1e-15 * exact,
+            "covered {}",
+            s.covered
+        );
     }
 }

@@ -1,0 +1,195 @@
+//! Lesson 4 — the area dA cut by a cone dω (lecture Fig. 4): a small cone of directions
+//! from P meets a plane at distance r whose normal makes the angle θ with the cone's axis;
+//! its footprint has the area dA = r² dω / cosθ.
+
+use std::any::Any;
+
+use eframe::egui::{self, Color32};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+use steradian::geometry::Disk;
+use steradian::solid_angle;
+
+use super::{Cx, Lesson};
+use crate::core_api;
+use crate::emitter::{EmitterParams, Kind};
+use crate::format::readout;
+use crate::i18n::Lang;
+use crate::sphere::{self, Camera, Fill, SphereScene};
+
+/// The footprint lesson's state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Footprint {
+    /// Half-angle α of the cone, degrees.
+    pub half_angle_deg: f64,
+    /// Distance r along the axis to the plane.
+    pub distance: f64,
+    /// Tilt θ of the plane's normal from the axis, degrees.
+    pub tilt_deg: f64,
+    /// The camera.
+    pub camera: Camera,
+}
+
+impl Default for Footprint {
+    fn default() -> Self {
+        Self {
+            half_angle_deg: 6.0,
+            distance: 2.0,
+            tilt_deg: 40.0,
+            camera: Camera::default(),
+        }
+    }
+}
+
+impl Footprint {
+    /// The cone's aperture: the disk at unit distance on the axis whose rim lies on the cone.
+    fn aperture(&self) -> steradian::Result<Disk> {
+        Disk::new(DVec3::Z, DVec3::Z, self.half_angle_deg.to_radians().tan())
+    }
+
+    /// dω of the cone, from the core (the disk solid angle of its aperture).
+    ///
+    /// # Errors
+    /// The core's error.
+    pub fn domega(&self) -> steradian::Result<f64> {
+        solid_angle::disk(DVec3::ZERO, &self.aperture()?)
+    }
+
+    /// dA = r² dω / cosθ, from the core.
+    ///
+    /// # Errors
+    /// The core's error.
+    pub fn area(&self) -> steradian::Result<f64> {
+        core_api::footprint_area(
+            self.domega()?,
+            self.distance,
+            self.tilt_deg.to_radians().cos(),
+        )
+    }
+
+    fn plane(&self) -> EmitterParams {
+        EmitterParams {
+            kind: Kind::Rectangle,
+            center: [0.0, 0.0, self.distance],
+            tilt_deg: self.tilt_deg,
+            turn_deg: 0.0,
+            size: 2.4,
+            size2: 2.4,
+        }
+    }
+}
+
+impl Lesson for Footprint {
+    fn id(&self) -> &'static str {
+        "footprint"
+    }
+    fn title(&self, lang: Lang) -> &'static str {
+        lang.tr("Площадка, вырезаемая dω", "Area cut by dω")
+    }
+    fn figure(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Рис. 4. Площадка dA, вырезаемая телесным углом dω",
+            "Fig. 4. Area dA cut by a solid angle dω",
+        )
+    }
+    fn formula(&self) -> &'static str {
+        "dA = r² dω / cosθ"
+    }
+    fn text(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Узкий конус направлений dω из точки P пересекает плоскость на расстоянии r, \
+             нормаль которой повёрнута на угол θ от оси конуса. Площадь следа dA = r² dω / cosθ: \
+             растёт с r² и с наклоном.",
+            "A narrow cone of directions dω from P meets a plane at distance r whose normal is \
+             tilted by θ from the cone's axis. The footprint's area dA = r² dω / cosθ grows \
+             with r² and with the tilt.",
+        )
+    }
+    fn steps(&self, lang: Lang) -> Vec<&'static str> {
+        vec![
+            lang.tr("Конус dω из P", "Cone dω from P"),
+            lang.tr(
+                "Наклонная плоскость на расстоянии r",
+                "Tilted plane at distance r",
+            ),
+            lang.tr("След dA на плоскости", "Footprint dA on the plane"),
+        ]
+    }
+
+    fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let alpha = self.half_angle_deg.to_radians();
+        let scene = SphereScene {
+            shape: if cx.step >= 1 {
+                self.plane().shape().ok()
+            } else {
+                None
+            },
+            fill: if cx.step >= 2 || cx.step == 0 {
+                Fill::Cone {
+                    axis: DVec3::Z,
+                    cos_half: alpha.cos(),
+                }
+            } else {
+                Fill::None
+            },
+            ..SphereScene::default()
+        };
+        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
+        let painter = ui.painter_at(resp.rect);
+        // Rays along the cone, up to the plane (or to length r before it is shown).
+        if let Ok(aperture) = self.aperture() {
+            let rim = sphere::outline(&steradian::geometry::Shape::Disk(aperture), DVec3::ZERO, 24);
+            let n = self.plane().shape().ok().and_then(|s| s.normal());
+            let c = DVec3::new(0.0, 0.0, self.distance);
+            for q in rim.iter().step_by(3) {
+                let end = match n {
+                    Some(n) if cx.step >= 1 && q.dot(n).abs() > 1e-9 => *q * (c.dot(n) / q.dot(n)),
+                    _ => *q * self.distance,
+                };
+                proj.line(
+                    &painter,
+                    DVec3::ZERO,
+                    end,
+                    egui::Stroke::new(1.0, Color32::from_rgb(255, 140, 30)),
+                );
+            }
+            if let Some(n) = n.filter(|_| cx.step >= 1) {
+                proj.line(
+                    &painter,
+                    c,
+                    c - 0.6 * n,
+                    egui::Stroke::new(2.0, Color32::LIGHT_GREEN),
+                );
+                proj.text(&painter, c - 0.6 * n, "n", Color32::LIGHT_GREEN);
+            }
+        }
+        proj.text(&painter, DVec3::ZERO, "P", ui.visuals().text_color());
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lang = cx.lang;
+        readout(ui, "dω", &self.domega(), "sr");
+        readout(ui, "dA", &self.area(), "");
+        ui.separator();
+        ui.add(
+            egui::Slider::new(&mut self.half_angle_deg, 0.5..=20.0)
+                .text(lang.tr("полуугол конуса, °", "cone half-angle, °")),
+        );
+        ui.add(egui::Slider::new(&mut self.distance, 0.5..=4.0).text("r"));
+        ui.add(egui::Slider::new(&mut self.tilt_deg, 0.0..=80.0).text("θ, °"));
+    }
+
+    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
+        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
+            *self = s;
+        }
+        Ok(())
+    }
+    fn save(&self, storage: &mut dyn eframe::Storage) {
+        super::save_state(storage, self.id(), self);
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+}

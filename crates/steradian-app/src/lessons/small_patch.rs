@@ -1,0 +1,260 @@
+//! Lesson 3 — small patch (lecture Fig. 3): dω ≈ dA cosθ / r² for a square dA at distance
+//! r tilted by θ, against the exact solid angle; the relative error follows (s/r)².
+
+use std::any::Any;
+
+use eframe::egui::{self, Color32};
+use egui_plot::{GridMark, Line, Plot, PlotPoints, Points};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+use steradian::solid_angle;
+
+use super::{Cx, Lesson};
+use crate::core_api;
+use crate::emitter::{EmitterParams, Kind};
+use crate::format::{field, readout};
+use crate::i18n::Lang;
+use crate::sphere::{self, Camera, Fill, SphereScene};
+
+/// The small-patch lesson's state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SmallPatch {
+    /// Side s of the square.
+    pub side: f64,
+    /// Distance r from P to the square's centre.
+    pub distance: f64,
+    /// Tilt θ of the square's normal from the line of sight, degrees.
+    pub tilt_deg: f64,
+    /// The camera.
+    pub camera: Camera,
+}
+
+impl Default for SmallPatch {
+    fn default() -> Self {
+        Self {
+            side: 0.8,
+            distance: 2.0,
+            tilt_deg: 30.0,
+            camera: Camera::default(),
+        }
+    }
+}
+
+impl SmallPatch {
+    fn params(&self) -> EmitterParams {
+        EmitterParams {
+            kind: Kind::Rectangle,
+            center: [0.0, 0.0, self.distance],
+            tilt_deg: self.tilt_deg,
+            turn_deg: 0.0,
+            size: self.side,
+            size2: self.side,
+        }
+    }
+
+    /// The core's comparison for the current square.
+    ///
+    /// # Errors
+    /// The core's error.
+    pub fn patch(&self) -> steradian::Result<core_api::SmallPatch> {
+        core_api::square_patch(self.side, self.distance, self.tilt_deg.to_radians())
+    }
+
+    /// Exact ω of the square drawn, by the core's rectangle solid angle.
+    ///
+    /// # Errors
+    /// The core's error.
+    pub fn omega_rectangle(&self) -> steradian::Result<f64> {
+        solid_angle::of_shape(DVec3::ZERO, &self.params().shape()?)
+    }
+
+    /// (log₁₀(s/r), log₁₀|relative error|) over s/r from 10⁻² to 10^0.3, from the core.
+    fn curve(&self) -> Vec<[f64; 2]> {
+        (0..=60)
+            .filter_map(|k| {
+                let x = -2.0 + 2.3 * f64::from(k) / 60.0;
+                let s_over_r = 10f64.powf(x);
+                let p = core_api::square_patch(
+                    s_over_r * self.distance,
+                    self.distance,
+                    self.tilt_deg.to_radians(),
+                )
+                .ok()?;
+                (p.rel_error != 0.0).then(|| [x, p.rel_error.abs().log10()])
+            })
+            .collect()
+    }
+}
+
+fn pow10_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    let e = mark.value.round();
+    if (mark.value - e).abs() < 1e-9 {
+        format!("10^{e:.0}")
+    } else {
+        String::new()
+    }
+}
+
+impl Lesson for SmallPatch {
+    fn id(&self) -> &'static str {
+        "small_patch"
+    }
+    fn title(&self, lang: Lang) -> &'static str {
+        lang.tr("Малая площадка", "Small patch")
+    }
+    fn figure(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Рис. 3. Телесный угол малой площадки",
+            "Fig. 3. Solid angle of a small patch",
+        )
+    }
+    fn formula(&self) -> &'static str {
+        "dω ≈ dA cosθ / r²"
+    }
+    fn text(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Квадрат площади dA = s² на расстоянии r, повёрнутый на угол θ. Приближение \
+             dA cosθ/r² тем точнее, чем меньше s/r: относительная ошибка убывает как (s/r)².",
+            "A square of area dA = s² at distance r, tilted by θ. The approximation \
+             dA cosθ/r² improves as s/r shrinks: the relative error falls as (s/r)².",
+        )
+    }
+    fn steps(&self, lang: Lang) -> Vec<&'static str> {
+        vec![
+            lang.tr("Площадка dA на расстоянии r", "Patch dA at distance r"),
+            lang.tr("Проекция и точный ω", "Projection and exact ω"),
+            lang.tr(
+                "Ошибка приближения против s/r",
+                "Approximation error against s/r",
+            ),
+        ]
+    }
+
+    fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let shape = self.params().shape().ok();
+        let scene = SphereScene {
+            shape: shape.clone(),
+            fill: if cx.step >= 1 {
+                Fill::Projection
+            } else {
+                Fill::None
+            },
+            ..SphereScene::default()
+        };
+        let size = if cx.step >= 2 {
+            egui::vec2(ui.available_width(), ui.available_height() * 0.55)
+        } else {
+            ui.available_size()
+        };
+        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, Some(size));
+        let painter = ui.painter_at(resp.rect);
+        if let Some(shape) = &shape {
+            let out = sphere::outline(shape, DVec3::ZERO, 4);
+            sphere::draw_rays(
+                &proj,
+                &painter,
+                DVec3::ZERO,
+                &out,
+                1,
+                Color32::from_rgb(250, 230, 120),
+            );
+            if let Some(n) = shape.normal() {
+                let c = DVec3::new(0.0, 0.0, self.distance);
+                proj.line(
+                    &painter,
+                    c,
+                    c - 0.6 * n,
+                    egui::Stroke::new(2.0, Color32::LIGHT_GREEN),
+                );
+            }
+        }
+        proj.text(&painter, DVec3::ZERO, "P", ui.visuals().text_color());
+        if cx.step >= 2 {
+            let curve = self.curve();
+            let here = self.patch().ok().filter(|p| p.rel_error != 0.0).map(|p| {
+                [
+                    (self.side / self.distance).log10(),
+                    p.rel_error.abs().log10(),
+                ]
+            });
+            Plot::new("small_patch_error")
+                .x_axis_label("s/r")
+                .y_axis_label(cx.lang.tr("|отн. ошибка|", "|relative error|"))
+                .x_axis_formatter(pow10_label)
+                .y_axis_formatter(pow10_label)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    if let Some(first) = curve.first() {
+                        // A slope-2 guide through the first point: the (s/r)² law.
+                        let guide = vec![*first, [0.3, first[1] + 2.0 * (0.3 - first[0])]];
+                        plot.line(
+                            Line::new("(s/r)²", PlotPoints::from(guide))
+                                .color(Color32::GRAY)
+                                .style(egui_plot::LineStyle::dashed_loose()),
+                        );
+                    }
+                    plot.line(
+                        Line::new(cx.lang.tr("ошибка", "error"), PlotPoints::from(curve))
+                            .color(Color32::from_rgb(255, 140, 30)),
+                    );
+                    if let Some(h) = here {
+                        plot.points(
+                            Points::new("s/r", vec![h])
+                                .radius(6.0)
+                                .color(Color32::LIGHT_BLUE),
+                        );
+                    }
+                });
+        }
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lang = cx.lang;
+        let patch = self.patch();
+        readout(
+            ui,
+            lang.tr("ω точно", "ω exact"),
+            &field(&patch, |p| p.exact),
+            "sr",
+        );
+        readout(ui, "dA cosθ/r²", &field(&patch, |p| p.approx), "sr");
+        readout(
+            ui,
+            lang.tr("отн. ошибка", "rel. error"),
+            &field(&patch, |p| p.rel_error),
+            "",
+        );
+        readout(
+            ui,
+            lang.tr("ω прямоугольника", "ω of the rectangle"),
+            &self.omega_rectangle(),
+            "sr",
+        );
+        ui.separator();
+        ui.add(
+            egui::Slider::new(&mut self.side, 0.001..=4.0)
+                .logarithmic(true)
+                .text("s"),
+        );
+        ui.add(
+            egui::Slider::new(&mut self.distance, 0.2..=10.0)
+                .logarithmic(true)
+                .text("r"),
+        );
+        ui.add(egui::Slider::new(&mut self.tilt_deg, 0.0..=85.0).text("θ, °"));
+    }
+
+    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
+        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
+            *self = s;
+        }
+        Ok(())
+    }
+    fn save(&self, storage: &mut dyn eframe::Storage) {
+        super::save_state(storage, self.id(), self);
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+}

@@ -1,0 +1,222 @@
+//! Lesson 2 — solid angle (lecture Fig. 2): ω = S / r², the area the radial projection
+//! of a shape cuts from a sphere of radius r centred at P over r²; ω/4π of all directions.
+
+use std::any::Any;
+
+use eframe::egui::{self, Color32};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+use steradian::geometry::{Receiver, Shape};
+use steradian::radiometry::Emitter;
+use steradian::scene::Scene;
+use steradian::solid_angle;
+
+use super::{Cx, Lesson};
+use crate::emitter::EmitterParams;
+use crate::format::readout;
+use crate::i18n::Lang;
+use crate::sphere::{self, Camera, Fill, SphereScene};
+
+/// The solid-angle lesson's state.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SolidAngle {
+    /// The emitter.
+    pub emitter: EmitterParams,
+    /// The point P (centre of the sphere).
+    pub p: [f64; 3],
+    /// Radius r of the sphere the projection is drawn on.
+    pub r: f64,
+    /// The camera.
+    pub camera: Camera,
+    /// A shape taken from a preset (used until the controls are touched).
+    #[serde(skip)]
+    pub preset: Option<Shape>,
+}
+
+impl Default for SolidAngle {
+    fn default() -> Self {
+        Self {
+            emitter: EmitterParams::default(),
+            p: [0.0; 3],
+            r: 1.0,
+            camera: Camera::default(),
+            preset: None,
+        }
+    }
+}
+
+impl SolidAngle {
+    /// The shape shown (a preset's, or the one the controls build).
+    ///
+    /// # Errors
+    /// The core's error for an invalid shape.
+    pub fn shape(&self) -> steradian::Result<Shape> {
+        match &self.preset {
+            Some(s) => Ok(s.clone()),
+            None => self.emitter.shape(),
+        }
+    }
+
+    /// ω of the shape seen from P, from the core.
+    ///
+    /// # Errors
+    /// The core's error.
+    pub fn omega(&self) -> steradian::Result<f64> {
+        solid_angle::of_shape(DVec3::from_array(self.p), &self.shape()?)
+    }
+}
+
+impl Lesson for SolidAngle {
+    fn id(&self) -> &'static str {
+        "solid_angle"
+    }
+    fn title(&self, lang: Lang) -> &'static str {
+        lang.tr("Телесный угол", "Solid angle")
+    }
+    fn figure(&self, lang: Lang) -> &'static str {
+        lang.tr("Рис. 2. Телесный угол", "Fig. 2. Solid angle")
+    }
+    fn formula(&self) -> &'static str {
+        "ω = S / r²  [sr];   0 ≤ ω ≤ 4π"
+    }
+    fn text(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Телесный угол, под которым тело видно из точки P, — площадь его радиальной \
+             проекции на единичную сферу с центром в P. На сфере радиуса r площадь проекции \
+             S растёт как r², а ω = S/r² не меняется.",
+            "The solid angle a body subtends at P is the area of its radial projection onto \
+             the unit sphere centred at P. On a sphere of radius r the projected area S grows \
+             as r², while ω = S/r² stays the same.",
+        )
+    }
+    fn steps(&self, lang: Lang) -> Vec<&'static str> {
+        vec![
+            lang.tr("Тело и точка P", "The body and point P"),
+            lang.tr("Лучи из P к контуру", "Rays from P to the outline"),
+            lang.tr("Проекция на сферу", "Projection onto the sphere"),
+            lang.tr("Сфера радиуса r: S/r²", "Sphere of radius r: S/r²"),
+        ]
+    }
+
+    fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let p = DVec3::from_array(self.p);
+        let shape = self.shape().ok();
+        let scene = SphereScene {
+            center: p,
+            radius: if cx.step >= 3 { self.r } else { 1.0 },
+            shape: shape.clone(),
+            fill: if cx.step >= 2 {
+                Fill::Projection
+            } else {
+                Fill::None
+            },
+            ..SphereScene::default()
+        };
+        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
+        let painter = ui.painter_at(resp.rect);
+        if let Some(shape) = &shape {
+            let out = sphere::outline(shape, p, 48);
+            let every = if out.len() > 12 { 6 } else { 1 };
+            if cx.step >= 1 {
+                sphere::draw_rays(
+                    &proj,
+                    &painter,
+                    p,
+                    &out,
+                    every,
+                    Color32::from_rgb(250, 230, 120),
+                );
+            } else {
+                proj.polyline(
+                    &painter,
+                    &out,
+                    egui::Stroke::new(2.0, Color32::from_rgb(250, 230, 120)),
+                );
+            }
+        }
+        proj.text(&painter, p, "P", ui.visuals().text_color());
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lang = cx.lang;
+        let omega = self.omega();
+        readout(ui, "ω", &omega, "sr");
+        readout(
+            ui,
+            "ω/4π",
+            &omega.clone().map(solid_angle::fraction_of_sphere),
+            "",
+        );
+        if let Ok(shape) = self.shape() {
+            ui.label(format!(
+                "{}: {}",
+                lang.tr("метод", "method"),
+                solid_angle::method(&shape)
+            ));
+        }
+        ui.separator();
+        ui.add(
+            egui::Slider::new(&mut self.r, 0.2..=3.0)
+                .text(lang.tr("радиус сферы r", "sphere radius r")),
+        );
+        let s = omega
+            .clone()
+            .and_then(|w| crate::core_api::sphere_area_of(w, self.r));
+        readout(ui, "S", &s, "");
+        readout(
+            ui,
+            "S/r²",
+            &s.and_then(|s| crate::core_api::solid_angle_of_area(s, self.r)),
+            "sr",
+        );
+        ui.separator();
+        if self.emitter.ui(ui, lang) {
+            self.preset = None;
+        }
+        if self.preset.is_some() {
+            ui.label(lang.tr("(форма из пресета)", "(shape from a preset)"));
+        }
+        ui.label(lang.tr("Точка P", "Point P"));
+        ui.horizontal(|ui| {
+            for (c, name) in self.p.iter_mut().zip(["x", "y", "z"]) {
+                ui.add(
+                    egui::DragValue::new(c)
+                        .speed(0.02)
+                        .prefix(format!("{name} ")),
+                );
+            }
+        });
+    }
+
+    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
+        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
+            *self = s;
+        }
+        Ok(())
+    }
+    fn save(&self, storage: &mut dyn eframe::Storage) {
+        super::save_state(storage, self.id(), self);
+    }
+    fn apply_scene(&mut self, scene: &Scene) -> bool {
+        let Some(e) = scene.emitters.first() else {
+            return false;
+        };
+        self.p = scene.receiver.point().to_array();
+        self.preset = Some(e.shape().clone());
+        true
+    }
+    fn scene(&self) -> Option<steradian::Result<Scene>> {
+        Some((|| {
+            let p = DVec3::from_array(self.p);
+            Ok(Scene {
+                receiver: Receiver::new(p, DVec3::Z)?,
+                sky: None,
+                emitters: vec![Emitter::new(self.shape()?, 1.0, true)?],
+            })
+        })())
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+}

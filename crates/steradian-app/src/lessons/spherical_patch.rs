@@ -1,0 +1,247 @@
+//! Lesson 5 — the spherical-coordinates patch (lecture Fig. 5): the patch θ..θ+dθ,
+//! φ..φ+dφ on the unit sphere has sides h = dθ (along the meridian) and w = sinθ dφ (along
+//! the parallel, a circle of radius sinθ); its area is ≈ sinθ dθ dφ.
+
+use std::any::Any;
+
+use eframe::egui::{self, Color32, Stroke};
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use super::{Cx, Lesson};
+use crate::core_api;
+use crate::format::{field, readout};
+use crate::i18n::Lang;
+use crate::sphere::{self, Camera, Fill, SphereScene};
+
+/// The spherical-patch lesson's state (angles in degrees).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SphericalPatch {
+    /// θ, degrees.
+    pub theta_deg: f64,
+    /// φ, degrees.
+    pub phi_deg: f64,
+    /// dθ, degrees.
+    pub dtheta_deg: f64,
+    /// dφ, degrees.
+    pub dphi_deg: f64,
+    /// The camera.
+    pub camera: Camera,
+}
+
+impl Default for SphericalPatch {
+    fn default() -> Self {
+        Self {
+            theta_deg: 50.0,
+            phi_deg: 20.0,
+            dtheta_deg: 12.0,
+            dphi_deg: 25.0,
+            camera: Camera {
+                distance: 4.5,
+                ..Camera::default()
+            },
+        }
+    }
+}
+
+impl SphericalPatch {
+    /// The core's patch values.
+    ///
+    /// # Errors
+    /// The core's error.
+    pub fn patch(&self) -> steradian::Result<core_api::SphericalPatch> {
+        core_api::spherical_patch(
+            self.theta_deg.to_radians(),
+            self.dtheta_deg.to_radians(),
+            self.phi_deg.to_radians(),
+            self.dphi_deg.to_radians(),
+        )
+    }
+}
+
+/// The point of the unit sphere at (θ, φ) (drawing only).
+fn on_sphere(theta: f64, phi: f64) -> DVec3 {
+    DVec3::new(
+        theta.sin() * phi.cos(),
+        theta.sin() * phi.sin(),
+        theta.cos(),
+    )
+}
+
+impl Lesson for SphericalPatch {
+    fn id(&self) -> &'static str {
+        "spherical_patch"
+    }
+    fn title(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Площадка в сферических координатах",
+            "Spherical-coordinates patch",
+        )
+    }
+    fn figure(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Рис. 5. Элемент телесного угла в координатах (θ, φ)",
+            "Fig. 5. Solid-angle element in (θ, φ)",
+        )
+    }
+    fn formula(&self) -> &'static str {
+        "dω = sinθ dθ dφ;   h = dθ,  w = sinθ dφ"
+    }
+    fn text(&self, lang: Lang) -> &'static str {
+        lang.tr(
+            "Площадка на единичной сфере между θ и θ+dθ, φ и φ+dφ. Сторона вдоль меридиана \
+             h = dθ, вдоль параллели (окружности радиуса sinθ) w = sinθ dφ. У полюса sinθ стремится к нулю \
+             и площадка стягивается.",
+            "The patch of the unit sphere between θ and θ+dθ, φ and φ+dφ. Its side along the \
+             meridian is h = dθ, along the parallel (a circle of radius sinθ) w = sinθ dφ. \
+             Toward the pole sinθ goes to 0 and the patch collapses.",
+        )
+    }
+    fn steps(&self, lang: Lang) -> Vec<&'static str> {
+        vec![
+            lang.tr("Углы θ и φ", "Angles θ and φ"),
+            lang.tr("Площадка dθ × dφ", "Patch dθ × dφ"),
+            lang.tr(
+                "Стороны h и w, окружность радиуса sinθ",
+                "Sides h and w, circle of radius sinθ",
+            ),
+        ]
+    }
+
+    fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let (t0, p0) = (self.theta_deg.to_radians(), self.phi_deg.to_radians());
+        let (t1, p1) = (
+            (self.theta_deg + self.dtheta_deg).to_radians(),
+            (self.phi_deg + self.dphi_deg).to_radians(),
+        );
+        let scene = SphereScene {
+            fill: if cx.step >= 1 {
+                Fill::ThetaPhi {
+                    theta0: t0,
+                    theta1: t1,
+                    phi0: p0,
+                    phi1: p1,
+                }
+            } else {
+                Fill::None
+            },
+            ..SphereScene::default()
+        };
+        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
+        let painter = ui.painter_at(resp.rect);
+        let fg = ui.visuals().text_color();
+        let axis = Stroke::new(1.5, fg);
+        proj.line(&painter, DVec3::ZERO, 1.3 * DVec3::Z, axis);
+        proj.text(&painter, 1.3 * DVec3::Z, "z", fg);
+        let p = on_sphere(t0, p0);
+        proj.line(
+            &painter,
+            DVec3::ZERO,
+            p,
+            Stroke::new(1.5, Color32::from_rgb(255, 140, 30)),
+        );
+        // θ arc on the meridian and φ arc on the equator.
+        let n = 40;
+        let arc_t: Vec<DVec3> = (0..=n)
+            .map(|k| 0.35 * on_sphere(t0 * f64::from(k) / f64::from(n), p0))
+            .collect();
+        proj.polyline(&painter, &arc_t, Stroke::new(1.5, Color32::LIGHT_GREEN));
+        proj.text(
+            &painter,
+            0.4 * on_sphere(t0 * 0.5, p0),
+            "θ",
+            Color32::LIGHT_GREEN,
+        );
+        let arc_p: Vec<DVec3> = (0..=n)
+            .map(|k| {
+                0.5 * on_sphere(
+                    std::f64::consts::FRAC_PI_2,
+                    p0 * f64::from(k) / f64::from(n),
+                )
+            })
+            .collect();
+        proj.polyline(&painter, &arc_p, Stroke::new(1.5, Color32::LIGHT_BLUE));
+        proj.text(
+            &painter,
+            0.55 * on_sphere(std::f64::consts::FRAC_PI_2, p0 * 0.5),
+            "φ",
+            Color32::LIGHT_BLUE,
+        );
+        proj.line(&painter, DVec3::ZERO, DVec3::X * 1.2, Stroke::new(1.0, fg));
+        proj.text(&painter, DVec3::X * 1.2, "x", fg);
+        if cx.step >= 2 {
+            // The parallel at θ: a circle of radius sinθ about the z axis, and that radius.
+            let circle: Vec<DVec3> = (0..=96)
+                .map(|k| on_sphere(t0, std::f64::consts::TAU * f64::from(k) / 96.0))
+                .collect();
+            let yellow = Color32::from_rgb(250, 230, 120);
+            proj.polyline(&painter, &circle, Stroke::new(1.5, yellow));
+            let c = DVec3::new(0.0, 0.0, t0.cos());
+            proj.line(&painter, c, p, Stroke::new(1.5, yellow));
+            proj.text(&painter, 0.5 * (c + p), "sinθ", yellow);
+            // Sides h (meridian) and w (parallel).
+            let h: Vec<DVec3> = (0..=16)
+                .map(|k| on_sphere(t0 + (t1 - t0) * f64::from(k) / 16.0, p0))
+                .collect();
+            let w: Vec<DVec3> = (0..=16)
+                .map(|k| on_sphere(t0, p0 + (p1 - p0) * f64::from(k) / 16.0))
+                .collect();
+            proj.polyline(&painter, &h, Stroke::new(3.0, Color32::LIGHT_RED));
+            proj.polyline(&painter, &w, Stroke::new(3.0, Color32::LIGHT_RED));
+            proj.text(
+                &painter,
+                on_sphere(0.5 * (t0 + t1), p0) * 1.05,
+                "h",
+                Color32::LIGHT_RED,
+            );
+            proj.text(
+                &painter,
+                on_sphere(t0, 0.5 * (p0 + p1)) * 1.05,
+                "w",
+                Color32::LIGHT_RED,
+            );
+        }
+    }
+
+    fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lang = cx.lang;
+        let patch = self.patch();
+        readout(
+            ui,
+            lang.tr("площадь точно", "exact area"),
+            &field(&patch, |p| p.exact),
+            "sr",
+        );
+        readout(ui, "sinθ dθ dφ", &field(&patch, |p| p.approx), "sr");
+        readout(
+            ui,
+            lang.tr("отн. ошибка", "rel. error"),
+            &field(&patch, |p| p.rel_error),
+            "",
+        );
+        readout(ui, "h = dθ", &field(&patch, |p| p.h), "");
+        readout(ui, "w = sinθ dφ", &field(&patch, |p| p.w), "");
+        ui.separator();
+        ui.add(egui::Slider::new(&mut self.theta_deg, 0.0..=170.0).text("θ, °"));
+        ui.add(egui::Slider::new(&mut self.phi_deg, 0.0..=360.0).text("φ, °"));
+        ui.add(egui::Slider::new(&mut self.dtheta_deg, 0.1..=45.0).text("dθ, °"));
+        ui.add(egui::Slider::new(&mut self.dphi_deg, 0.1..=90.0).text("dφ, °"));
+        if ui.button(lang.tr("θ к полюсу", "θ to the pole")).clicked() {
+            self.theta_deg = 0.0;
+        }
+    }
+
+    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
+        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
+            *self = s;
+        }
+        Ok(())
+    }
+    fn save(&self, storage: &mut dyn eframe::Storage) {
+        super::save_state(storage, self.id(), self);
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+}

@@ -1,0 +1,51 @@
+//! # steradian-app — the teaching visualiser
+//!
+//! An eframe app (wgpu renderer) built as a library so the desktop binary
+//! `steradian-app` and the web build share it. Lessons live in [`lessons`], one file each,
+//! listed in [`lessons::registry`]; the unit-sphere view is [`sphere`]. Every number the
+//! app shows comes from the `steradian` core; the app only places inputs, transforms
+//! views and picks.
+//!
+//! Lecture keys: PageDown / → next step or lesson, PageUp / ← previous, F11 fullscreen,
+//! Esc leaves fullscreen, Ctrl + / Ctrl − / Ctrl 0 UI scale.
+#![forbid(unsafe_code)]
+
+pub mod app;
+pub mod core_api;
+pub mod emitter;
+pub mod format;
+pub mod i18n;
+pub mod lessons;
+pub mod presets;
+pub mod sphere;
+
+pub use app::{Options, SteradianApp};
+
+/// Application name (window title and storage folder).
+pub const APP_NAME: &str = "steradian";
+
+/// The web entry point: starts the app in the canvas with id `steradian_canvas`.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen(start)]
+pub fn start() {
+    use wasm_bindgen::JsCast as _;
+    wasm_bindgen_futures::spawn_local(async {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let Some(canvas) = document
+            .get_element_by_id("steradian_canvas")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            return;
+        };
+        let options = eframe::WebOptions::default();
+        let _ = eframe::WebRunner::new()
+            .start(
+                canvas,
+                options,
+                Box::new(|cc| Ok(Box::new(SteradianApp::new(cc, Options::default())))),
+            )
+            .await;
+    });
+}

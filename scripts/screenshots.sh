@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Opens the desktop app in a real X window (Xvfb; software Vulkan via lavapipe) once per
+# lesson, saves a PNG of each, and checks that each PNG exists and is not blank.
+# Usage: scripts/screenshots.sh [OUT_DIR]   (default target/screenshots)
+# Needs: xvfb, mesa-vulkan-drivers, libvulkan1 (apt); builds the app in release.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=${1:-target/screenshots}
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+
+cargo build --release -p steradian-app --bin steradian-app
+bin=target/release/steradian-app
+
+display=:$((90 + RANDOM % 9))
+Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
+xvfb=$!
+trap 'kill "$xvfb" 2>/dev/null || true' EXIT
+sleep 1
+runtime=$(mktemp -d)
+
+lessons=(plane_angle solid_angle small_patch footprint spherical_patch)
+status=0
+for id in "${lessons[@]}"; do
+  png="$out/$id.png"
+  rm -f "$png"
+  if ! DISPLAY=$display XDG_RUNTIME_DIR=$runtime timeout 120 "$bin" --fresh --lesson "$id" \
+      --screenshot "$png" --exit-after-frames 20 --size 1280x800; then
+    echo "FAIL $id: the app exited with an error"
+    status=1
+    continue
+  fi
+  if [ ! -s "$png" ]; then
+    echo "FAIL $id: no screenshot"
+    status=1
+    continue
+  fi
+  echo "ok   $id -> $png"
+done
+rm -rf "$runtime"
+exit "$status"
