@@ -116,10 +116,10 @@ impl SteradianApp {
             shot_requested: false,
             zoom_applied: false,
         };
-        if !app.options.fresh {
-            if let Some(storage) = cc.storage {
-                app.load_from(storage);
-            }
+        if !app.options.fresh
+            && let Some(storage) = cc.storage
+        {
+            app.load_from(storage);
         }
         if let Some(id) = app.options.lesson.clone() {
             if !app.open(&id) {
@@ -167,7 +167,7 @@ impl SteradianApp {
         match self.lessons.iter().position(|l| l.id() == id) {
             Some(i) => {
                 self.current = i;
-                self.settings.lesson = id.to_owned();
+                id.clone_into(&mut self.settings.lesson);
                 true
             }
             None => false,
@@ -213,7 +213,7 @@ impl SteradianApp {
         self.settings.steps.insert(id, step.min(n - 1));
     }
 
-    /// Next step, or the next lesson's first step after the last one (PageDown, →).
+    /// Next step, or the next lesson's first step after the last one (`PageDown`, →).
     pub fn next(&mut self) {
         let s = self.step();
         if s + 1 < self.step_count() {
@@ -225,7 +225,7 @@ impl SteradianApp {
         }
     }
 
-    /// Previous step, or the previous lesson's last step (PageUp, ←).
+    /// Previous step, or the previous lesson's last step (`PageUp`, ←).
     pub fn prev(&mut self) {
         let s = self.step();
         if s > 0 {
@@ -444,7 +444,11 @@ impl SteradianApp {
 #[cfg(not(target_arch = "wasm32"))]
 fn save_png(image: &egui::ColorImage, path: &std::path::Path) -> String {
     let [w, h] = image.size;
-    let bytes: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
+    let bytes: Vec<u8> = image
+        .pixels
+        .iter()
+        .flat_map(egui::Color32::to_array)
+        .collect();
     match image::RgbaImage::from_raw(w as u32, h as u32, bytes) {
         Some(img) => match img.save(path) {
             Ok(()) => format!("saved {}", path.display()),

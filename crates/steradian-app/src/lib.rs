@@ -6,7 +6,7 @@
 //! app shows comes from the `steradian` core; the app only places inputs, transforms
 //! views and picks.
 //!
-//! Lecture keys: PageDown / → next step or lesson, PageUp / ← previous, F11 fullscreen,
+//! Lecture keys: `PageDown` / → next step or lesson, `PageUp` / ← previous, F11 fullscreen,
 //! Esc leaves fullscreen, Ctrl + / Ctrl − / Ctrl 0 UI scale.
 #![forbid(unsafe_code)]
 

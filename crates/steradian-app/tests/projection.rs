@@ -5,7 +5,8 @@
 //! against a closed form and, where the core computes it, the core's exact solid angle
 //! (cosα = 1 − ω/2π).
 
-mod gpu;
+mod common;
+use common as gpu;
 
 use std::cell::RefCell;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -86,7 +87,7 @@ fn disk_projection_covers_the_exact_fraction() {
     // Disk of radius R at height d facing P: tanα = R/d, sin²α = R²/(R² + d²).
     let (radius, height) = (1.5, 2.0);
     let disk = Disk::new(DVec3::new(0.0, 0.0, height), DVec3::NEG_Z, radius).expect("valid disk");
-    let Some(f) = covered_fraction("disk_projection", test_scene(Shape::Disk(disk.clone()))) else {
+    let Some(f) = covered_fraction("disk_projection", test_scene(Shape::Disk(disk))) else {
         return;
     };
     let sin2 = radius * radius / (radius * radius + height * height);
@@ -103,8 +104,7 @@ fn sphere_projection_covers_the_exact_fraction() {
     // Sphere of radius R at distance d: sinα = R/d.
     let (radius, dist) = (1.5, 3.0);
     let s = Sphere::new(DVec3::new(0.0, 0.0, dist), radius).expect("valid sphere");
-    let Some(f) = covered_fraction("sphere_projection", test_scene(Shape::Sphere(s.clone())))
-    else {
+    let Some(f) = covered_fraction("sphere_projection", test_scene(Shape::Sphere(s))) else {
         return;
     };
     check(

@@ -1,8 +1,9 @@
-//! UI tests with the wgpu renderer (egui_kittest): every lesson renders (snapshot per
-//! lesson), controls change the readouts to the core's values, PageDown moves on, the
+//! UI tests with the wgpu renderer (`egui_kittest`): every lesson renders (snapshot per
+//! lesson), controls change the readouts to the core's values, `PageDown` moves on, the
 //! language switch changes the texts, and a corrupt saved state falls back to defaults.
 
-mod gpu;
+mod common;
+use common as gpu;
 
 use std::collections::HashMap;
 

@@ -133,6 +133,7 @@ impl Lesson for Footprint {
             } else {
                 Fill::None
             },
+            focus: Some(DVec3::new(0.0, 0.0, 0.5 * self.distance)),
             ..SphereScene::default()
         };
         let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
@@ -158,10 +159,10 @@ impl Lesson for Footprint {
                 proj.line(
                     &painter,
                     c,
-                    c - 0.6 * n,
+                    c + 0.6 * n,
                     egui::Stroke::new(2.0, Color32::LIGHT_GREEN),
                 );
-                proj.text(&painter, c - 0.6 * n, "n", Color32::LIGHT_GREEN);
+                proj.text(&painter, c + 0.6 * n, "n", Color32::LIGHT_GREEN);
             }
         }
         proj.text(&painter, DVec3::ZERO, "P", ui.visuals().text_color());

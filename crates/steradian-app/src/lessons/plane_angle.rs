@@ -115,6 +115,7 @@ impl Lesson for PlaneAngle {
         ]
     }
 
+    #[allow(clippy::too_many_lines)] // one drawing routine, step by step
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let (rect, _) = ui.allocate_exact_size(ui.available_size(), egui::Sense::hover());
         let view = View2 {
@@ -166,8 +167,10 @@ impl Lesson for PlaneAngle {
                 );
             }
         }
-        if cx.step >= 2 {
-            if let Ok(s) = &sub {
+        if cx.step >= 2
+            && let Ok(s) = &sub
+        {
+            {
                 for (start, len) in &s.arcs {
                     painter.add(egui::Shape::line(
                         view.arc(self.p, 1.0, *start, *len),
@@ -176,8 +179,10 @@ impl Lesson for PlaneAngle {
                 }
             }
         }
-        if cx.step >= 3 {
-            if let Ok(theta) = self.arc_theta() {
+        if cx.step >= 3
+            && let Ok(theta) = self.arc_theta()
+        {
+            {
                 let arc_col = Color32::from_rgb(120, 220, 120);
                 painter.add(egui::Shape::line(
                     view.arc(self.p, self.r, 0.0, theta),

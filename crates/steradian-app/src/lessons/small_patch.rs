@@ -140,6 +140,7 @@ impl Lesson for SmallPatch {
             } else {
                 Fill::None
             },
+            focus: Some(DVec3::new(0.0, 0.0, 0.5 * self.distance)),
             ..SphereScene::default()
         };
         let size = if cx.step >= 2 {
@@ -164,7 +165,7 @@ impl Lesson for SmallPatch {
                 proj.line(
                     &painter,
                     c,
-                    c - 0.6 * n,
+                    c + 0.6 * n,
                     egui::Stroke::new(2.0, Color32::LIGHT_GREEN),
                 );
             }

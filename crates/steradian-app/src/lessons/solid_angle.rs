@@ -29,6 +29,8 @@ pub struct SolidAngle {
     pub r: f64,
     /// The camera.
     pub camera: Camera,
+    /// Show a fixed demonstration set of sample points on the sphere.
+    pub show_points: bool,
     /// A shape taken from a preset (used until the controls are touched).
     #[serde(skip)]
     pub preset: Option<Shape>,
@@ -41,6 +43,7 @@ impl Default for SolidAngle {
             p: [0.0; 3],
             r: 1.0,
             camera: Camera::default(),
+            show_points: false,
             preset: None,
         }
     }
@@ -102,15 +105,21 @@ impl Lesson for SolidAngle {
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let p = DVec3::from_array(self.p);
         let shape = self.shape().ok();
+        let radius = if cx.step >= 3 { self.r } else { 1.0 };
+        let focus = shape.as_ref().map(|s| 0.5 * (p + sphere::anchor(s)));
         let scene = SphereScene {
             center: p,
-            radius: if cx.step >= 3 { self.r } else { 1.0 },
+            radius,
             shape: shape.clone(),
             fill: if cx.step >= 2 {
                 Fill::Projection
             } else {
                 Fill::None
             },
+            focus,
+            points: self
+                .show_points
+                .then(|| sphere::demo_points(20_000, p, radius, Color32::from_rgb(120, 255, 200))),
             ..SphereScene::default()
         };
         let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
@@ -177,6 +186,10 @@ impl Lesson for SolidAngle {
         if self.preset.is_some() {
             ui.label(lang.tr("(форма из пресета)", "(shape from a preset)"));
         }
+        ui.checkbox(
+            &mut self.show_points,
+            lang.tr("точки на сфере (демо)", "points on the sphere (demo)"),
+        );
         ui.label(lang.tr("Точка P", "Point P"));
         ui.horizontal(|ui| {
             for (c, name) in self.p.iter_mut().zip(["x", "y", "z"]) {

@@ -39,6 +39,7 @@ impl Default for SphericalPatch {
             dphi_deg: 25.0,
             camera: Camera {
                 distance: 4.5,
+                yaw: 0.9,
                 ..Camera::default()
             },
         }

@@ -165,6 +165,8 @@ pub struct SphereScene {
     pub test_palette: bool,
     /// Sample points.
     pub points: Option<PointSet>,
+    /// The point the camera orbits (the centre P when `None`).
+    pub focus: Option<DVec3>,
 }
 
 impl Default for SphereScene {
@@ -179,6 +181,7 @@ impl Default for SphereScene {
             grid: true,
             test_palette: false,
             points: None,
+            focus: None,
         }
     }
 }
@@ -315,6 +318,7 @@ struct Resources {
 }
 
 /// Creates the pipelines and buffers and stores them in the renderer (once per render state).
+#[allow(clippy::too_many_lines)] // two pipeline descriptors spelled out
 pub fn install(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -500,11 +504,10 @@ fn uniforms(
     rect: egui::Rect,
     ppp: f32,
 ) -> Uniforms {
-    let target = scene.center;
     let dist = if camera.orthographic {
         1.0
     } else {
-        (proj.eye - target).length()
+        (proj.eye - scene.center).length()
     };
     // Size of one pixel in world units at the target (for the grid line width).
     let px = (2.0 * proj.half_h * dist) / f64::from(rect.height().max(1.0) * ppp);
@@ -605,7 +608,7 @@ pub fn show(
     let size = size.unwrap_or_else(|| ui.available_size());
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
     camera.handle(ui, &response);
-    let proj = Projector::new(camera, scene.center, rect);
+    let proj = Projector::new(camera, scene.focus.unwrap_or(scene.center), rect);
     if gpu {
         let ppp = ui.ctx().pixels_per_point();
         let cb = Callback {
@@ -675,4 +678,45 @@ pub fn draw_rays(
         proj.line(painter, from, *q, egui::Stroke::new(1.0, color));
     }
     proj.polyline(painter, outline, egui::Stroke::new(2.0, color));
+}
+
+/// A fixed demonstration set of `n` points spread evenly over the sphere of radius
+/// `radius` about `center` (a golden-angle spiral; drawing only, no estimate uses it).
+#[must_use]
+pub fn demo_points(n: usize, center: DVec3, radius: f64, color: egui::Color32) -> PointSet {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let rgba = egui::Rgba::from(color);
+    let pts = (0..n)
+        .map(|i| {
+            let z = 1.0 - 2.0 * (i as f64 + 0.5) / n as f64;
+            let r = (1.0 - z * z).max(0.0).sqrt();
+            let a = golden * i as f64;
+            PointInstance::new(
+                center + radius * DVec3::new(r * a.cos(), r * a.sin(), z),
+                1.5,
+                rgba,
+            )
+        })
+        .collect();
+    PointSet {
+        id: n as u64
+            ^ center.x.to_bits()
+            ^ center.y.to_bits().rotate_left(21)
+            ^ center.z.to_bits().rotate_left(42)
+            ^ radius.to_bits().rotate_left(7),
+        points: Arc::new(pts),
+    }
+}
+
+/// A representative point of a shape (its centre or first vertex), for aiming the camera.
+#[must_use]
+pub fn anchor(shape: &Shape) -> DVec3 {
+    match shape {
+        Shape::Disk(d) => d.center(),
+        Shape::Sphere(s) => s.center(),
+        other => {
+            let v = other.polygon_vertices().unwrap_or_default();
+            v.iter().copied().sum::<DVec3>() / (v.len().max(1) as f64)
+        }
+    }
 }

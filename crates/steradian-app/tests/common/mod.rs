@@ -9,6 +9,7 @@ use eframe::egui_wgpu;
 ///
 /// # Panics
 /// When `CI=true` and no adapter can be created.
+#[must_use]
 pub fn render_state(test: &str) -> Option<egui_wgpu::RenderState> {
     let made = std::panic::catch_unwind(|| {
         egui_kittest::wgpu::create_render_state(
@@ -16,18 +17,14 @@ pub fn render_state(test: &str) -> Option<egui_wgpu::RenderState> {
             egui_wgpu::RendererOptions::PREDICTABLE,
         )
     });
-    match made {
-        Ok(rs) => Some(rs),
-        Err(_) => {
-            let ci = std::env::var("CI").is_ok_and(|v| v == "true");
-            assert!(
-                !ci,
-                "{test}: no wgpu adapter (CI=true requires one: install mesa-vulkan-drivers)"
-            );
-            eprintln!(
-                "{test}: SKIPPED, no wgpu adapter (install mesa-vulkan-drivers for lavapipe)"
-            );
-            None
-        }
+    if let Ok(rs) = made {
+        return Some(rs);
     }
+    let ci = std::env::var("CI").is_ok_and(|v| v == "true");
+    assert!(
+        !ci,
+        "{test}: no wgpu adapter (CI=true requires one: install mesa-vulkan-drivers)"
+    );
+    eprintln!("{test}: SKIPPED, no wgpu adapter (install mesa-vulkan-drivers for lavapipe)");
+    None
 }
