@@ -20,6 +20,65 @@ pub const PERPENDICULAR_TOLERANCE: f64 = 1e-9;
 /// its squared diameter) before a shape counts as collinear.
 pub const COLLINEAR_TOLERANCE: f64 = 1e-12;
 
+/// Largest accepted magnitude of a shape coordinate (vertex, corner, edge, centre,
+/// radius; the receiver point is not limited). Beyond it areas and squared distances would overflow f64.
+pub const MAX_COORDINATE: f64 = 1e150;
+
+/// Smallest accepted area of a shape (length²). Below it the area pdf 1/A of the
+/// samplers would overflow; sizes down to about 1e-150 are accepted.
+pub const MIN_AREA: f64 = 1e-300;
+
+/// `v` if it is finite and every coordinate is at most [`MAX_COORDINATE`] in magnitude.
+fn in_range(field: &str, v: DVec3) -> Result<DVec3> {
+    finite_vec(field, v)?;
+    if v.abs().max_element() > MAX_COORDINATE {
+        return Err(Error::invalid(
+            field,
+            "coordinates beyond 1e150 are not supported",
+        ));
+    }
+    Ok(v)
+}
+
+/// `area` if it is at least [`MIN_AREA`].
+fn area_in_range(field: &str, area: f64) -> Result<f64> {
+    if area < MIN_AREA {
+        return Err(Error::invalid(field, "too small (area below 1e-300)"));
+    }
+    Ok(area)
+}
+
+/// 2^−e for the binary exponent e of `s` (s finite, > 0): an exact factor that brings
+/// `s` into [1, 2), so that products of the scaled lengths neither overflow nor underflow.
+fn pow2_scale(s: f64) -> f64 {
+    let mut x = s;
+    let mut f = 1.0;
+    while x < f64::MIN_POSITIVE {
+        x *= 2f64.powi(54);
+        f *= 2f64.powi(54);
+    }
+    let e = ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    f * 2f64.powi(-e / 2) * 2f64.powi(-(e - e / 2))
+}
+
+/// Length of `v` without overflow or underflow (0 for the zero vector).
+fn robust_length(v: DVec3) -> f64 {
+    let m = v.abs().max_element();
+    if m == 0.0 {
+        return 0.0;
+    }
+    m * (v / m).length()
+}
+
+/// The edges (b − a, c − a) scaled by one exact power of two so that the largest
+/// component is in [1, 2), and that factor (1 when both edges are zero).
+fn scaled_edges(a: DVec3, b: DVec3, c: DVec3) -> (DVec3, DVec3, f64) {
+    let (e1, e2) = (b - a, c - a);
+    let s = e1.abs().max(e2.abs()).max_element();
+    let f = if s > 0.0 { pow2_scale(s) } else { 1.0 };
+    (e1 * f, e2 * f, f)
+}
+
 /// The unit vector along `v`, computed without overflow or underflow for any finite
 /// non-zero `v` (it is scaled by its largest component first).
 ///
@@ -51,6 +110,18 @@ fn positive(field: &str, x: f64) -> Result<f64> {
     }
 }
 
+/// A radius: > 0, at most [`MAX_COORDINATE`], with area `factor`·R² ≥ [`MIN_AREA`].
+fn sized(field: &str, r: f64, factor: f64) -> Result<f64> {
+    positive(field, r)?;
+    if r > MAX_COORDINATE {
+        return Err(Error::invalid(
+            field,
+            "coordinates beyond 1e150 are not supported",
+        ));
+    }
+    area_in_range(field, factor * r * r).map(|_| r)
+}
+
 /// The receiver: a one-sided differential area at `point` facing `normal` (unit).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Receiver {
@@ -63,6 +134,7 @@ impl Receiver {
     ///
     /// # Errors
     /// `point: must be finite`, `normal: must be finite`, `normal: must be non-zero`.
+    /// The point may be anywhere (the solid-angle functions rescale far points).
     pub fn new(point: DVec3, normal: DVec3) -> Result<Self> {
         Ok(Self {
             point: finite_vec("point", point)?,
@@ -92,23 +164,25 @@ pub struct Triangle {
 impl Triangle {
     /// A triangle from three vertices.
     ///
+    /// The collinearity test is scale-free: the edges are scaled by an exact power of
+    /// two first, so a triangle of size 1e-100 or 1e100 is judged like one of size 1.
+    ///
     /// # Errors
-    /// `vertices: must be finite`, `vertices: collinear (zero area)`.
+    /// `vertices: must be finite`, `vertices: coordinates beyond 1e150 are not
+    /// supported`, `vertices: collinear (zero area)`, `vertices: too small (area below
+    /// 1e-300)`.
     pub fn new(vertices: [DVec3; 3]) -> Result<Self> {
         for v in vertices {
-            finite_vec("vertices", v)?;
+            in_range("vertices", v)?;
         }
-        let e1 = vertices[1] - vertices[0];
-        let e2 = vertices[2] - vertices[0];
-        let e3 = vertices[2] - vertices[1];
+        let (e1, e2, f) = scaled_edges(vertices[0], vertices[1], vertices[2]);
+        let e3 = e2 - e1;
         let c = e1.cross(e2).length();
         let longest = e1.length().max(e2.length()).max(e3.length());
-        if !c.is_finite() || !longest.is_finite() {
-            return Err(Error::invalid("vertices", "coordinates too large"));
-        }
         if c <= COLLINEAR_TOLERANCE * longest * longest {
             return Err(Error::invalid("vertices", "collinear (zero area)"));
         }
+        area_in_range("vertices", 0.5 * c / f / f)?;
         Ok(Self { vertices })
     }
 
@@ -122,14 +196,16 @@ impl Triangle {
     #[must_use]
     pub fn normal(&self) -> DVec3 {
         let [a, b, c] = self.vertices;
-        (b - a).cross(c - a).normalize()
+        let (e1, e2, _) = scaled_edges(a, b, c);
+        e1.cross(e2).normalize()
     }
 
-    /// The area ½|(v₁−v₀)×(v₂−v₀)|.
+    /// The area ½|(v₁−v₀)×(v₂−v₀)|, computed on exactly rescaled edges (no underflow).
     #[must_use]
     pub fn area(&self) -> f64 {
         let [a, b, c] = self.vertices;
-        0.5 * (b - a).cross(c - a).length()
+        let (e1, e2, f) = scaled_edges(a, b, c);
+        0.5 * e1.cross(e2).length() / f / f
     }
 }
 
@@ -147,7 +223,8 @@ impl Polygon {
     ///
     /// # Errors
     /// `vertices: need at least 3 (got n)`, `vertices: must be finite`,
-    /// `vertices: repeated vertex k`, `vertices: collinear (zero area)`,
+    /// `vertices: coordinates beyond 1e150 are not supported`,
+    /// `vertices: too small (area below 1e-300)`, `vertices: repeated vertex k`, `vertices: collinear (zero area)`,
     /// `vertices: not planar`, `vertices: not convex`, `vertices: self-intersecting`.
     pub fn new(vertices: Vec<DVec3>) -> Result<Self> {
         let n = vertices.len();
@@ -158,14 +235,16 @@ impl Polygon {
             ));
         }
         for v in &vertices {
-            finite_vec("vertices", *v)?;
+            in_range("vertices", *v)?;
         }
         let centroid = vertices.iter().copied().sum::<DVec3>() / n as f64;
         let rel: Vec<DVec3> = vertices.iter().map(|v| *v - centroid).collect();
+        // Every test below is relative: work on coordinates scaled by an exact power of
+        // two (largest in [1, 2)), so that tiny and huge polygons are judged alike.
+        let s = scale_of(&rel);
+        let f = if s > 0.0 { pow2_scale(s) } else { 1.0 };
+        let rel: Vec<DVec3> = rel.iter().map(|r| *r * f).collect();
         let diameter = 2.0 * scale_of(&rel);
-        if !diameter.is_finite() {
-            return Err(Error::invalid("vertices", "coordinates too large"));
-        }
         for i in 0..n {
             let e = rel[(i + 1) % n] - rel[i];
             if e.length() <= 1e-14 * diameter {
@@ -185,6 +264,7 @@ impl Polygon {
             return Err(Error::invalid("vertices", "collinear (zero area)"));
         }
         let normal = area_vec / area;
+        let area = area_in_range("vertices", area / f / f)?;
         for (i, r) in rel.iter().enumerate() {
             if r.dot(normal).abs() > PLANARITY_TOLERANCE * diameter {
                 return Err(Error::invalid(
@@ -249,23 +329,23 @@ impl Rectangle {
     /// A rectangle from a corner and two edge vectors.
     ///
     /// # Errors
-    /// `corner: must be finite`, `edges: must be finite`, `edges: must be non-zero`,
-    /// `edges: not perpendicular`.
+    /// `corner: must be finite`, `edges: must be finite`, `corner` / `edges:
+    /// coordinates beyond 1e150 are not supported`, `edges: must be non-zero`,
+    /// `edges: not perpendicular`, `edges: too small (area below 1e-300)`.
     pub fn new(corner: DVec3, edges: [DVec3; 2]) -> Result<Self> {
-        finite_vec("corner", corner)?;
+        in_range("corner", corner)?;
         for e in edges {
-            finite_vec("edges", e)?;
+            in_range("edges", e)?;
         }
-        let (l1, l2) = (edges[0].length(), edges[1].length());
-        if !(l1.is_finite() && l2.is_finite()) {
-            return Err(Error::invalid("edges", "too large"));
-        }
+        in_range("corner", corner + edges[0] + edges[1])?;
+        let (l1, l2) = (robust_length(edges[0]), robust_length(edges[1]));
         if l1 == 0.0 || l2 == 0.0 {
             return Err(Error::invalid("edges", "must be non-zero"));
         }
-        if edges[0].dot(edges[1]).abs() > PERPENDICULAR_TOLERANCE * l1 * l2 {
+        if (edges[0] / l1).dot(edges[1] / l2).abs() > PERPENDICULAR_TOLERANCE {
             return Err(Error::invalid("edges", "not perpendicular"));
         }
+        area_in_range("edges", l1 * l2)?;
         Ok(Self { corner, edges })
     }
 
@@ -296,13 +376,16 @@ impl Rectangle {
     /// The unit right-hand normal unit(e₁×e₂).
     #[must_use]
     pub fn normal(&self) -> DVec3 {
-        self.edges[0].cross(self.edges[1]).normalize()
+        let [a, b] = self.edges;
+        (a / robust_length(a))
+            .cross(b / robust_length(b))
+            .normalize()
     }
 
     /// The area |e₁||e₂|.
     #[must_use]
     pub fn area(&self) -> f64 {
-        self.edges[0].length() * self.edges[1].length()
+        robust_length(self.edges[0]) * robust_length(self.edges[1])
     }
 }
 
@@ -318,12 +401,17 @@ impl Disk {
     /// A disk from centre, normal (any non-zero length) and radius.
     ///
     /// # Errors
-    /// `center: must be finite`, `normal: must be non-zero`, `radius: must be > 0`.
+    /// `center: must be finite`, `normal: must be non-zero`, `radius: must be > 0`,
+    /// `center` / `radius: coordinates beyond 1e150 are not supported`, `radius: too
+    /// small (area below 1e-300)`.
     pub fn new(center: DVec3, normal: DVec3, radius: f64) -> Result<Self> {
+        let center = in_range("center", center)?;
+        let normal = unit("normal", normal)?;
+        let radius = sized("radius", radius, std::f64::consts::PI)?;
         Ok(Self {
-            center: finite_vec("center", center)?,
-            normal: unit("normal", normal)?,
-            radius: positive("radius", radius)?,
+            center,
+            normal,
+            radius,
         })
     }
 
@@ -363,11 +451,13 @@ impl Sphere {
     /// A sphere from centre and radius.
     ///
     /// # Errors
-    /// `center: must be finite`, `radius: must be > 0`.
+    /// `center: must be finite`, `radius: must be > 0`, `center` / `radius:
+    /// coordinates beyond 1e150 are not supported`, `radius: too small (area below
+    /// 1e-300)`.
     pub fn new(center: DVec3, radius: f64) -> Result<Self> {
         Ok(Self {
-            center: finite_vec("center", center)?,
-            radius: positive("radius", radius)?,
+            center: in_range("center", center)?,
+            radius: sized("radius", radius, 4.0 * std::f64::consts::PI)?,
         })
     }
 
