@@ -50,15 +50,12 @@ fn area_in_range(field: &str, area: f64) -> Result<f64> {
 
 /// 2^−e for the binary exponent e of `s` (s finite, > 0): an exact factor that brings
 /// `s` into [1, 2), so that products of the scaled lengths neither overflow nor underflow.
+/// `s` below 2⁻¹⁰⁰⁰ counts as 2⁻¹⁰⁰⁰ (2¹⁰⁷⁴ is not a finite f64; such shapes are far
+/// below [`MIN_AREA`] and get rejected anyway).
 fn pow2_scale(s: f64) -> f64 {
-    let mut x = s;
-    let mut f = 1.0;
-    while x < f64::MIN_POSITIVE {
-        x *= 2f64.powi(54);
-        f *= 2f64.powi(54);
-    }
+    let x = s.clamp(2f64.powi(-1000), f64::MAX);
     let e = ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    f * 2f64.powi(-e / 2) * 2f64.powi(-(e - e / 2))
+    2f64.powi(-e / 2) * 2f64.powi(-(e - e / 2))
 }
 
 /// Length of `v` without overflow or underflow (0 for the zero vector).

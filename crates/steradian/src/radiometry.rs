@@ -79,13 +79,20 @@ impl Sky {
     /// A sky.
     ///
     /// # Errors
-    /// `radiance: must be >= 0`, `half_angle: must be in (0, pi]`.
+    /// `radiance: must be >= 0`, `radiance: too large` when πL₀ overflows,
+    /// `half_angle: must be in (0, pi]`.
     pub fn new(model: SkyModel, radiance: f64) -> Result<Self> {
         crate::error::finite("radiance", radiance)?;
         if radiance < 0.0 {
             return Err(Error::invalid(
                 "radiance",
                 format!("must be >= 0 (got {radiance})"),
+            ));
+        }
+        if !(std::f64::consts::PI * radiance).is_finite() {
+            return Err(Error::invalid(
+                "radiance",
+                format!("too large (pi * L overflows; got {radiance})"),
             ));
         }
         if let SkyModel::Cap { half_angle } = model {

@@ -164,20 +164,32 @@ fn fan_signed(p: DVec3, v: &[DVec3], n: DVec3) -> Result<f64> {
         let (a, b) = (v[i], v[(i + 1) % k]);
         (b - a).cross(foot - a).dot(n) > 0.0
     });
-    let mut sum = 0.0;
     if strictly_inside {
         if h == 0.0 {
             return Err(on_shape());
         }
         let a = -h * n;
+        // Every piece has the sign of −h exactly (N = −h·((vᵢ − F)×e)·n and F is inside);
+        // near an edge N is tiny and its computed sign is noise, so impose it.
+        let sign = -h.signum();
+        let mut sum = 0.0;
         for i in 0..k {
             let (num, den) = vos_terms_apex(a, p, v[i], v[(i + 1) % k]);
-            sum += 2.0 * num.atan2(den);
+            sum += 2.0 * num.abs().atan2(den);
         }
-    } else {
-        for i in 1..k - 1 {
-            sum += vos_piece(p, v[0], v[i], v[i + 1])?;
+        // |Ω| ≤ 2π; a larger sum means P is within rounding of an edge, where the
+        // denominators of the pieces lose their sign: use the vertex fan instead.
+        if sum <= TAU {
+            return finite_result("solid angle", sign * sum);
         }
+    }
+    let mut sum = 0.0;
+    for i in 1..k - 1 {
+        sum += vos_piece(p, v[0], v[i], v[i + 1])?;
+    }
+    if sum.abs() > TAU {
+        // P is within rounding of the boundary: the solid angle is not defined there.
+        return Err(on_shape());
     }
     finite_result("solid angle", sum)
 }

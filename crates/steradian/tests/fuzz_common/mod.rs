@@ -72,6 +72,7 @@ pub fn hostile(sel: u8, bits: u64) -> f64 {
 }
 
 /// Numbers and small choices read in order; past its end a tape yields 0.5 and 0.
+#[derive(Debug, Clone)]
 pub struct Tape {
     vals: Vec<f64>,
     picks: Vec<u8>,
@@ -152,7 +153,10 @@ impl Tape {
 
 /// Panics unless `x` is finite.
 pub fn fin(what: &str, x: f64) -> f64 {
-    assert!(x.is_finite(), "{what}: non-finite value {x} returned without an error");
+    assert!(
+        x.is_finite(),
+        "{what}: non-finite value {x} returned without an error"
+    );
     x
 }
 
@@ -275,7 +279,8 @@ pub fn shape(t: &mut Tape) -> Option<Shape> {
         3 => Shape::Disk(Disk::new(t.v3(), t.v3(), t.f()).ok()?),
         _ => Shape::Sphere(Sphere::new(t.v3(), t.f()).ok()?),
     };
-    let a = fin("shape area", s.area());
+    let a = s.area();
+    assert!(a.is_finite(), "shape area {a} of {s:?}");
     assert!(a > 0.0, "{}: accepted with area {a}", s.name());
     if let Some(n) = s.normal() {
         unit_dir("shape normal", n);
@@ -329,10 +334,7 @@ pub fn receiver_near(t: &mut Tape, s: &Shape) -> Option<Receiver> {
     let p = point_near(t, s);
     let n = match t.pick(3) {
         0 => s.normal().unwrap_or(DVec3::Z),
-        1 => s
-            .normal()
-            .unwrap_or(DVec3::Z)
-            .any_orthonormal_vector(),
+        1 => s.normal().unwrap_or(DVec3::Z).any_orthonormal_vector(),
         _ => t.v3(),
     };
     Receiver::new(p, n).ok()
@@ -342,7 +344,7 @@ pub fn receiver_near(t: &mut Tape, s: &Shape) -> Option<Receiver> {
 pub fn check_shape_functions(t: &mut Tape, s: &Shape) {
     let p = point_near(t, s);
     if let Some(w) = ok("solid_angle::of_shape", solid_angle::of_shape(p, s)) {
-        within("solid_angle::of_shape", w, 0.0, TAU);
+        within(&format!("solid_angle::of_shape({p:?}, {s:?})"), w, 0.0, TAU);
     }
     let signed = match s {
         Shape::Triangle(x) => Some(solid_angle::triangle_signed(p, x)),
@@ -382,7 +384,10 @@ pub fn check_shape_functions(t: &mut Tape, s: &Shape) {
         );
     }
     if let Ok(em) = Emitter::new(s.clone(), l, two_sided)
-        && let Some(e) = ok("emitter_irradiance", radiometry::emitter_irradiance(&r, &em))
+        && let Some(e) = ok(
+            "emitter_irradiance",
+            radiometry::emitter_irradiance(&r, &em),
+        )
     {
         within("emitter_irradiance", e, 0.0, PI * l);
     }
@@ -446,9 +451,7 @@ pub fn geometry(t: &mut Tape) {
                 let model = match t.pick(3) {
                     0 => SkyModel::Uniform,
                     1 => SkyModel::CosTheta,
-                    _ => SkyModel::Cap {
-                        half_angle: t.f(),
-                    },
+                    _ => SkyModel::Cap { half_angle: t.f() },
                 };
                 if let Ok(sky) = Sky::new(model, t.f()) {
                     fin("sky_irradiance", radiometry::sky_irradiance(&sky));
@@ -475,7 +478,10 @@ fn check_dir_sample(what: &str, s: DirectionSample) {
 }
 
 fn check_pdf(what: &str, pdf: f64) {
-    assert!(!pdf.is_nan() && pdf >= 0.0, "{what}: pdf {pdf} is NaN or negative");
+    assert!(
+        !pdf.is_nan() && pdf >= 0.0,
+        "{what}: pdf {pdf} is NaN or negative"
+    );
 }
 
 fn check_inverse(what: &str, u: Option<[f64; 2]>) {
@@ -503,13 +509,19 @@ pub fn samplers(t: &mut Tape) {
     let u = t.u2();
     // Local warps.
     let d = warps::sample_concentric_disk(u);
-    assert!(d.is_finite() && d.length() <= 1.0 + 1e-12, "concentric disk {d}");
+    assert!(
+        d.is_finite() && d.length() <= 1.0 + 1e-12,
+        "concentric disk {d}"
+    );
     check_inverse("invert_concentric_disk", warps::invert_concentric_disk(d));
     check_inverse(
         "invert_concentric_disk(free)",
         warps::invert_concentric_disk(DVec2::new(t.f(), t.f())),
     );
-    let free = t.v3();
+    // Direction inverses and pdfs take unit directions (their documented domain);
+    // area inverses take any point.
+    let free = unit("free", t.v3()).unwrap_or(DVec3::Z);
+    let free_pt = t.v3();
     for (name, s, pdf, inv) in [
         (
             "uniform_sphere",
@@ -567,7 +579,12 @@ pub fn samplers(t: &mut Tape) {
     };
     if let Ok(c) = cone {
         fin("cone.one_minus_cos", c.one_minus_cos());
-        within("cone.solid_angle", fin("cone", c.solid_angle()), 0.0, 4.0 * PI);
+        within(
+            "cone.solid_angle",
+            fin("cone", c.solid_angle()),
+            0.0,
+            4.0 * PI,
+        );
         let s = c.sample(u);
         check_dir_sample("cone.sample", s);
         check_pdf("cone.pdf", c.pdf(s.dir));
@@ -588,7 +605,7 @@ pub fn samplers(t: &mut Tape) {
             check_area_sample("sample_triangle", &a, p);
             fin("triangle_pdf", area::triangle_pdf(tri));
             check_inverse("invert_triangle", area::invert_triangle(a.point, tri));
-            check_inverse("invert_triangle(free)", area::invert_triangle(free, tri));
+            check_inverse("invert_triangle(free)", area::invert_triangle(free_pt, tri));
             if let Ok(st) = SphericalTriangle::new(p, tri) {
                 within("spherical triangle Ω", fin("Ω", st.solid_angle()), 0.0, TAU);
                 fin("girard", st.girard_solid_angle());
@@ -612,7 +629,7 @@ pub fn samplers(t: &mut Tape) {
             check_area_sample("polygon_area.sample", &a, p);
             fin("polygon_area.pdf", sampler.pdf());
             check_inverse("polygon_area.invert", sampler.invert(a.point));
-            check_inverse("polygon_area.invert(free)", sampler.invert(free));
+            check_inverse("polygon_area.invert(free)", sampler.invert(free_pt));
             if let Ok(sp) = SolidAnglePolygon::new(p, poly) {
                 within("polygon Ω", fin("Ω", sp.solid_angle()), 0.0, TAU);
                 for smp in [sp.sample(u), sp.sample_arvo(u)] {
@@ -643,9 +660,17 @@ pub fn samplers(t: &mut Tape) {
             check_area_sample("sample_rectangle", &a, p);
             fin("rectangle_pdf", area::rectangle_pdf(rect));
             check_inverse("invert_rectangle", area::invert_rectangle(a.point, rect));
-            check_inverse("invert_rectangle(free)", area::invert_rectangle(free, rect));
+            check_inverse(
+                "invert_rectangle(free)",
+                area::invert_rectangle(free_pt, rect),
+            );
             if let Ok(sr) = SphericalRectangle::new(p, rect) {
-                within("spherical rectangle Ω", fin("Ω", sr.solid_angle()), 0.0, TAU);
+                within(
+                    "spherical rectangle Ω",
+                    fin("Ω", sr.solid_angle()),
+                    0.0,
+                    TAU,
+                );
                 fin_v("sample_point", sr.sample_point(u));
                 let smp = sr.sample(u);
                 check_dir_sample("spherical_rectangle.sample", smp);
@@ -661,22 +686,22 @@ pub fn samplers(t: &mut Tape) {
             check_area_sample("sample_disk", &a, p);
             fin("disk_pdf", area::disk_pdf(disk));
             check_inverse("invert_disk", area::invert_disk(a.point, disk));
-            check_inverse("invert_disk(free)", area::invert_disk(free, disk));
+            check_inverse("invert_disk(free)", area::invert_disk(free_pt, disk));
         }
         Shape::Sphere(sph) => {
             let a = area::sample_sphere(u, sph);
             check_area_sample("sample_sphere", &a, p);
             fin("sphere_pdf", area::sphere_pdf(sph));
             check_inverse("invert_sphere", area::invert_sphere(a.point, sph));
-            check_inverse("invert_sphere(free)", area::invert_sphere(free, sph));
+            check_inverse("invert_sphere(free)", area::invert_sphere(free_pt, sph));
             if let Ok(cap) = SphereCapSampler::new(p, sph) {
                 fin("cap area", cap.area());
                 let a = cap.sample(u);
                 check_area_sample("sphere_cap.sample", &a, p);
                 check_pdf("sphere_cap.pdf", cap.pdf(a.point));
                 check_inverse("sphere_cap.invert", cap.invert(a.point));
-                check_pdf("sphere_cap.pdf(free)", cap.pdf(free));
-                check_inverse("sphere_cap.invert(free)", cap.invert(free));
+                check_pdf("sphere_cap.pdf(free_pt)", cap.pdf(free_pt));
+                check_inverse("sphere_cap.invert(free_pt)", cap.invert(free_pt));
             }
         }
     }
@@ -739,7 +764,11 @@ pub fn estimators(t: &mut Tape) {
         for i in 0..n.min(8) {
             let q = g.point(i);
             for x in q {
-                assert!((0.0..1.0).contains(&x), "{}: point {x} outside [0, 1)", set.name());
+                assert!(
+                    (0.0..1.0).contains(&x),
+                    "{}: point {x} outside [0, 1)",
+                    set.name()
+                );
             }
         }
     }
@@ -768,11 +797,17 @@ pub fn scene_text(text: &str, picks: &[u8]) {
         }
     }
     let again = Scene::from_toml_str(&scene.to_toml_string());
-    assert!(again.as_ref() == Ok(&scene), "round trip changed the scene: {again:?}");
+    assert!(
+        again.as_ref() == Ok(&scene),
+        "round trip changed the scene: {again:?}"
+    );
     if scene.emitters().len() > 8 {
         return;
     }
-    let mut t = Tape::new(picks.iter().map(|b| f64::from(*b) / 256.0).collect(), picks.to_vec());
+    let mut t = Tape::new(
+        picks.iter().map(|b| f64::from(*b) / 256.0).collect(),
+        picks.to_vec(),
+    );
     for kind in EstimatorKind::ALL {
         if kind.is_quadrature() {
             continue;
