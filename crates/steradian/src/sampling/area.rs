@@ -37,13 +37,23 @@ impl AreaSample {
 
     /// The geometry term of the area estimator seen from a one-sided receiver at `p`
     /// with unit normal `n`, for a two-sided emitter: G = max(0, cosθᵢ) |cosθₒ| / R²,
-    /// where cosθᵢ = n·ω, cosθₒ = normal·ω, ω = (point − p)/R. 0 when R = 0.
+    /// where cosθᵢ = n·ω, cosθₒ = normal·ω, ω = (point − p)/R. 0 when R = 0 or R
+    /// overflows; rescaled when R⁴ would overflow or underflow.
     #[must_use]
     pub fn geometry_term(&self, p: DVec3, n: DVec3) -> f64 {
         let d = self.point - p;
-        let r2 = d.length_squared();
-        if r2 == 0.0 {
+        let m = d.abs().max_element();
+        if m == 0.0 || !m.is_finite() {
             return 0.0;
+        }
+        let r2 = d.length_squared();
+        if !(r2.is_finite() && r2 * r2 >= f64::MIN_POSITIVE && (r2 * r2).is_finite()) {
+            // R⁴ overflows or underflows: G is homogeneous of degree −2 in d.
+            let dn = d / m;
+            let r2 = dn.length_squared();
+            let ci = n.dot(dn).max(0.0);
+            let co = self.normal.dot(dn).abs();
+            return ci * co / (r2 * r2) / m / m;
         }
         let ci = n.dot(d).max(0.0);
         let co = self.normal.dot(d).abs();
@@ -204,16 +214,24 @@ impl PolygonAreaSampler {
     #[must_use]
     pub fn new(poly: &Polygon) -> Self {
         let v = poly.vertices().to_vec();
+        // Relative areas on edges scaled by an exact power of two (|coordinates| up to
+        // 1e150 would overflow the cross products; the CDF is scale-free).
+        let s = v
+            .iter()
+            .map(|x| (*x - v[0]).abs().max_element())
+            .fold(0.0, f64::max);
+        let f = 2f64.powi(-(s.log2().floor() as i32));
         let areas: Vec<f64> = (1..v.len() - 1)
-            .map(|k| 0.5 * (v[k] - v[0]).cross(v[k + 1] - v[0]).length())
+            .map(|k| 0.5 * ((v[k] - v[0]) * f).cross((v[k + 1] - v[0]) * f).length())
             .collect();
-        let total: f64 = areas.iter().sum();
+        let scaled_total: f64 = areas.iter().sum();
+        let total = poly.area();
         let mut acc = 0.0;
         let mut cdf: Vec<f64> = areas
             .iter()
             .map(|a| {
                 acc += a;
-                acc / total
+                acc / scaled_total
             })
             .collect();
         if let Some(last) = cdf.last_mut() {
@@ -227,7 +245,7 @@ impl PolygonAreaSampler {
         }
     }
 
-    /// The area A (sum of the fan triangles).
+    /// The area A of the polygon.
     #[must_use]
     pub fn area(&self) -> f64 {
         self.area
@@ -343,11 +361,18 @@ impl SphereCapSampler {
     /// The visible cap of `sphere` seen from `p`.
     ///
     /// # Errors
-    /// `point: must be finite`, `point: inside the sphere` (d ≤ R).
+    /// `point: must be finite`, `point: inside the sphere` (d ≤ R), `point: too far
+    /// from the sphere` when d overflows.
     pub fn new(p: DVec3, sphere: &Sphere) -> Result<Self> {
         finite_vec("point", p)?;
         let w = p - sphere.center();
         let d = w.length();
+        if !d.is_finite() {
+            return Err(Error::invalid(
+                "point",
+                "too far from the sphere (distance overflows)",
+            ));
+        }
         if !(d > sphere.radius()) {
             return Err(Error::invalid("point", "inside the sphere"));
         }

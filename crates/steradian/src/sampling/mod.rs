@@ -123,8 +123,22 @@ pub fn area_to_solid_angle_pdf(pdf_area: f64, p: DVec3, x: DVec3, normal: DVec3)
     }
     let d = x - p;
     let r2 = d.length_squared();
+    if !(r2.is_finite() && r2 >= f64::MIN_POSITIVE) {
+        // R² overflows or underflows (p ~1e300 away or ~1e-160 close): the same
+        // formula on d/m, m = max |dᵢ|, times m² (+∞ when that overflows).
+        let m = d.abs().max_element();
+        if m == 0.0 || !m.is_finite() {
+            return f64::INFINITY;
+        }
+        let dn = d / m;
+        let (r2, cos_r) = (dn.length_squared(), normal.dot(dn).abs());
+        if cos_r == 0.0 {
+            return f64::INFINITY;
+        }
+        return pdf_area * (r2 * r2.sqrt() / cos_r) * m * m;
+    }
     let cos_r = normal.dot(d).abs(); // |cosθₒ| · R
-    if r2 == 0.0 || cos_r == 0.0 {
+    if cos_r == 0.0 {
         return f64::INFINITY;
     }
     // pdf_A R² / |cosθₒ| = pdf_A R³ / |n·d|.

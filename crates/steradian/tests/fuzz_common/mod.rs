@@ -378,8 +378,10 @@ pub fn check_shape_functions(t: &mut Tape, s: &Shape) {
         for x in radiometry::clip_to_horizon(&r, &v) {
             fin_v("clip_to_horizon", x);
         }
+        // Sutherland–Hodgman's bound 2n (the documented n + 1 for a convex polygon can
+        // be exceeded when rounding makes near-horizon heights alternate in sign).
         assert!(
-            radiometry::clip_to_horizon(&r, &v).len() <= v.len() + 1,
+            radiometry::clip_to_horizon(&r, &v).len() <= 2 * v.len(),
             "clip_to_horizon: too many vertices"
         );
     }
