@@ -519,6 +519,23 @@ fn malformed() -> Vec<(&'static str, Input, &'static str)> {
             "emitter[0]: receiver is inside the sphere",
         ),
         (
+            "triangle beyond the coordinate range",
+            em("shape = \"triangle\"\nvertices = [[0, 0, 1], [1e200, 0, 1], [0, 1, 1]]"),
+            "emitter[0].vertices: coordinates beyond 1e150 are not supported",
+        ),
+        (
+            "disk too small to have an area",
+            em("shape = \"disk\"\ncenter = [0, 0, 1]\nnormal = [0, 0, 1]\nradius = 1e-200"),
+            "emitter[0].radius: too small (area below 1e-300)",
+        ),
+        (
+            "sky radiance whose irradiance overflows",
+            sc(&format!(
+                "{HEAD}[sky]\nmodel = \"uniform\"\nradiance = 1.7e308\n"
+            )),
+            "sky.radiance: too large",
+        ),
+        (
             "emitter not an array of tables",
             sc(&format!("{HEAD}emitter = 5\n")),
             "emitter",

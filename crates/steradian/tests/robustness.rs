@@ -1,7 +1,7 @@
 //! Regression tests for the findings of the fuzz targets (`fuzz/`, `tests/fuzz_props.rs`)
 //! and the numerical edge cases of issue 7, each against an independent value.
 
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::float_cmp)] // exact powers of two compared exactly
 
 use std::f64::consts::{PI, TAU};
 use steradian::DVec3;

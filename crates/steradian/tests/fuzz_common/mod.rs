@@ -420,13 +420,14 @@ pub fn geometry(t: &mut Tape) {
                 }
                 let (a, b, c) = (t.f(), t.f(), t.f());
                 ok("small_patch_approx", patch::small_patch_approx(a, b, c));
-                for r in [patch::square_patch(a, b, c), patch::disk_patch(a, b, c)] {
-                    if let Ok(p) = r {
-                        fin("patch.exact", p.exact);
-                        fin("patch.approx", p.approx);
-                        fin("patch.rel_error", p.rel_error);
-                        within("patch.exact", p.exact, 0.0, TAU);
-                    }
+                for p in [patch::square_patch(a, b, c), patch::disk_patch(a, b, c)]
+                    .into_iter()
+                    .flatten()
+                {
+                    fin("patch.exact", p.exact);
+                    fin("patch.approx", p.approx);
+                    fin("patch.rel_error", p.rel_error);
+                    within("patch.exact", p.exact, 0.0, TAU);
                 }
             }
             3 => {
