@@ -18,15 +18,10 @@ impl Emitter {
     /// normal only; a sphere emits outward either way.
     ///
     /// # Errors
-    /// `radiance: must be finite`, `radiance: must be >= 0`.
+    /// `radiance: must be finite`, `radiance: must be >= 0`,
+    /// `radiance: too large (at most 1e300)` ([`MAX_RADIANCE`]).
     pub fn new(shape: Shape, radiance: f64, two_sided: bool) -> Result<Self> {
-        crate::error::finite("radiance", radiance)?;
-        if radiance < 0.0 {
-            return Err(Error::invalid(
-                "radiance",
-                format!("must be >= 0 (got {radiance})"),
-            ));
-        }
+        check_radiance(radiance)?;
         Ok(Self {
             shape,
             radiance,
@@ -79,22 +74,10 @@ impl Sky {
     /// A sky.
     ///
     /// # Errors
-    /// `radiance: must be >= 0`, `radiance: too large` when πL₀ overflows,
-    /// `half_angle: must be in (0, pi]`.
+    /// `radiance: must be >= 0`, `radiance: too large (at most 1e300)`
+    /// ([`MAX_RADIANCE`]), `half_angle: must be in (0, pi]`.
     pub fn new(model: SkyModel, radiance: f64) -> Result<Self> {
-        crate::error::finite("radiance", radiance)?;
-        if radiance < 0.0 {
-            return Err(Error::invalid(
-                "radiance",
-                format!("must be >= 0 (got {radiance})"),
-            ));
-        }
-        if !(std::f64::consts::PI * radiance).is_finite() {
-            return Err(Error::invalid(
-                "radiance",
-                format!("too large (pi * L overflows; got {radiance})"),
-            ));
-        }
+        check_radiance(radiance)?;
         if let SkyModel::Cap { half_angle } = model {
             crate::error::finite("half_angle", half_angle)?;
             if !(half_angle > 0.0 && half_angle <= std::f64::consts::PI) {
@@ -120,12 +103,23 @@ impl Sky {
     }
 }
 
+/// The largest radiance an emitter or a sky accepts (W m⁻² sr⁻¹): far beyond any
+/// physical source (the Sun's is ≈ 2e7), and small enough that sums and products with
+/// π, 2π and the weights of the estimators never overflow.
+pub const MAX_RADIANCE: f64 = 1e300;
+
 fn check_radiance(radiance: f64) -> Result<f64> {
     crate::error::finite("radiance", radiance)?;
     if radiance < 0.0 {
         return Err(Error::invalid(
             "radiance",
             format!("must be >= 0 (got {radiance})"),
+        ));
+    }
+    if radiance > MAX_RADIANCE {
+        return Err(Error::invalid(
+            "radiance",
+            format!("too large (at most 1e300; got {radiance})"),
         ));
     }
     Ok(radiance)

@@ -138,3 +138,74 @@ fn sphere_cap_sampler_refuses_a_point_whose_distance_overflows() {
     let c = SphereCapSampler::new(DVec3::X * 1e150, &s).unwrap();
     assert!((c.area() - TAU).abs() < 1e-14, "area {}", c.area());
 }
+
+#[test]
+fn spherical_rectangle_within_rounding_of_its_plane_is_refused_or_sampled_finite() {
+    use steradian::geometry::Rectangle;
+    use steradian::sampling::spherical_rectangle::SphericalRectangle;
+    // The receiver lies 1e-140 off the plane of the rectangle (found by the fuzzer).
+    let p = DVec3::new(
+        0.099_284_739_019_211_98,
+        -2.840_514_864_806_183,
+        -1.486_829_471_992_875_2,
+    );
+    let rect = Rectangle::new(
+        DVec3::new(
+            1.513_588_879_735_361_4,
+            -2.840_514_864_806_183,
+            2.613_171_199_145_263_7e-278,
+        ),
+        [
+            DVec3::new(
+                -1.414_304_140_716_149_4,
+                -1.626_028_965_316_463_4e-140,
+                -1.486_829_471_992_875_2,
+            ),
+            DVec3::new(0.743_414_735_996_437_6, 0.0, -0.707_152_070_358_074_7),
+        ],
+    )
+    .unwrap();
+    if let Ok(s) = SphericalRectangle::new(p, &rect) {
+        for u in [[0.0, 0.0], [1.0, 1.0], [0.5, 0.5], [0.0, 1.0]] {
+            let d = s.sample(u);
+            assert!(d.dir.is_finite(), "finite direction for {u:?}");
+            assert!(
+                (d.dir.length() - 1.0).abs() < 1e-12,
+                "unit direction for {u:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn area_estimator_stays_finite_for_a_receiver_1e252_away() {
+    use steradian::estimate::estimators::{EstimatorKind, build_sample_estimator};
+    use steradian::scene::Scene;
+    let text = "[receiver]\npoint = [-1.7, 0.0, 4.1e252]\nnormal = [0.77, -0.57, -0.25]\n\
+                [[emitter]]\nshape = \"triangle\"\nvertices = [[0.0, 0.0, -1.4], [3.1, 3.6, 0.0], [1.6, 0.0, 3.6]]\n";
+    let scene = Scene::from_toml_str(text).unwrap();
+    let exact = scene.evaluate().unwrap().irradiance;
+    let est = build_sample_estimator(EstimatorKind::Area, &scene).unwrap();
+    for u in [[0.0, 0.0], [0.3, 0.7], [1.0, 1.0]] {
+        let x = est.sample(&[u]).unwrap_or(0.0);
+        assert!(x.is_finite() && x >= 0.0, "finite sample {x}");
+    }
+    // Seen from 4e252 the triangle's irradiance is ~1e-505: it underflows to 0 both ways.
+    assert!(exact >= 0.0 && exact < 1e-300, "analytic E {exact}");
+}
+
+#[test]
+fn radiance_beyond_1e300_is_refused_so_estimator_weights_cannot_overflow() {
+    use steradian::radiometry::{Emitter, MAX_RADIANCE, Sky, SkyModel};
+    let shape = steradian::geometry::Shape::Sphere(
+        steradian::geometry::Sphere::new(DVec3::new(0.0, 0.0, 3.0), 1.0).unwrap(),
+    );
+    assert!(
+        Emitter::new(shape.clone(), MAX_RADIANCE, true).is_ok(),
+        "1e300 accepted"
+    );
+    let e = Emitter::new(shape, 1e301, true).unwrap_err();
+    assert_eq!(e.field(), "radiance", "{e}");
+    let e = Sky::new(SkyModel::Uniform, f64::MAX).unwrap_err();
+    assert!(e.to_string().starts_with("radiance: too large"), "{e}");
+}

@@ -422,20 +422,14 @@ impl LightEstimator {
                 if s.pdf == 0.0 {
                     return None;
                 }
-                let d = s.point - p;
-                let ci = n.dot(d);
-                if ci <= 0.0 {
-                    return Some(0.0);
-                }
-                let co = s.normal.dot(d);
                 // A one-sided emitter sends light along its normal only (sphere: outward).
                 let one_sided = !e.emitter.emitter.two_sided()
                     || matches!(e.emitter.emitter.shape(), Shape::Sphere(_));
-                if one_sided && co >= 0.0 {
+                if one_sided && s.normal.dot(s.point - p) >= 0.0 {
                     return Some(0.0);
                 }
-                let r2 = d.length_squared();
-                Some(l * ci * co.abs() / (r2 * r2) / s.pdf)
+                // max(0, cosθᵢ) |cosθₒ| / R², rescaled where R² would overflow.
+                Some(l * (s.geometry_term(p, n) / s.pdf))
             }
             LightSampler::Direction { sampler, test_hit } => {
                 let s = sampler.sample(u);
@@ -446,7 +440,7 @@ impl LightEstimator {
                 if ci <= 0.0 || (*test_hit && !e.emitter.hits(s.dir)) {
                     return Some(0.0);
                 }
-                Some(l * ci / s.pdf)
+                Some(l * (ci / s.pdf))
             }
             LightSampler::Nothing => Some(0.0),
         }

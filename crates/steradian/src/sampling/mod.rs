@@ -135,7 +135,9 @@ pub fn area_to_solid_angle_pdf(pdf_area: f64, p: DVec3, x: DVec3, normal: DVec3)
         if cos_r == 0.0 {
             return f64::INFINITY;
         }
-        return pdf_area * (r2 * r2.sqrt() / cos_r) * m * m;
+        // Numerator first: it may underflow to 0 or overflow to ∞, but a finite
+        // non-zero cos_r keeps the quotient a number (never ∞ · 0).
+        return (pdf_area * m * m * (r2 * r2.sqrt())) / cos_r;
     }
     let cos_r = normal.dot(d).abs(); // |cosθₒ| · R
     if cos_r == 0.0 {

@@ -89,6 +89,14 @@ impl SphericalRectangle {
         let n3 = v01.cross(v00).normalize();
         let g2 = angle_between(-n2, n3);
         let g3 = angle_between(-n3, n0);
+        // Within rounding of the plane the edge-plane normals are not defined: the map
+        // cannot be set up (the solid angle is then negligible, below ~1e-280 sr).
+        if !(n0.is_finite() && n2.is_finite() && n3.is_finite() && (g2 + g3).is_finite()) {
+            return Err(Error::invalid(
+                "point",
+                "too close to the plane of the rectangle to sample its solid angle",
+            ));
+        }
         Ok(Self {
             o: p,
             x,
@@ -146,8 +154,20 @@ impl SphericalRectangle {
     /// The sampled direction and its pdf 1/Ω.
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
+        // The clamps keep the point on the rectangle; should rounding still leave a
+        // vector that cannot be normalised (P within rounding of a corner), take the
+        // direction to the rectangle's centre, which lies inside the spherical rectangle.
+        let centre = DVec3::new(
+            0.5 * (self.x0 + self.x1),
+            0.5 * (self.y0 + self.y1),
+            self.z0,
+        );
+        let dir = (self.sample_point(u) - self.o)
+            .try_normalize()
+            .or_else(|| (centre.x * self.x + centre.y * self.y + centre.z * self.z).try_normalize())
+            .unwrap_or(-self.z);
         DirectionSample {
-            dir: (self.sample_point(u) - self.o).normalize(),
+            dir,
             pdf: 1.0 / self.solid_angle,
         }
     }

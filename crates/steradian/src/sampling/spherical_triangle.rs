@@ -23,7 +23,7 @@
 
 use super::{DirectionSample, triangle_solid_angle, unit_difference};
 use crate::error::{Error, Result, finite_vec};
-use crate::geometry::Triangle;
+use crate::geometry::{Triangle, unit};
 use crate::math::{angle_between, safe_sqrt};
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -90,9 +90,12 @@ impl SphericalTriangle {
             std::mem::swap(&mut b, &mut c);
             std::mem::swap(&mut e1, &mut e2);
         }
-        let ua = a / a.length();
-        let ub = b / b.length();
-        let uc = c / c.length();
+        // Unit vertex directions without underflow: P may sit within rounding of a
+        // vertex, where |a|² underflows although a ≠ 0.
+        let (ua, ub, uc) = match (unit("point", a), unit("point", b), unit("point", c)) {
+            (Ok(ua), Ok(ub), Ok(uc)) => (ua, ub, uc),
+            _ => return Err(Error::invalid("point", "at a vertex of the triangle")),
+        };
         let b_minus_a = unit_difference(a, b, e1);
         let c_perp = (e2 - e2.dot(ua) * ua).normalize_or_zero();
         let k = 2.0 - 0.5 * b_minus_a.length_squared();
