@@ -92,9 +92,9 @@ impl SphericalTriangle {
         }
         // Unit vertex directions without underflow: P may sit within rounding of a
         // vertex, where |a|² underflows although a ≠ 0.
-        let (ua, ub, uc) = match (unit("point", a), unit("point", b), unit("point", c)) {
-            (Ok(ua), Ok(ub), Ok(uc)) => (ua, ub, uc),
-            _ => return Err(Error::invalid("point", "at a vertex of the triangle")),
+        let (Ok(ua), Ok(ub), Ok(uc)) = (unit("point", a), unit("point", b), unit("point", c))
+        else {
+            return Err(Error::invalid("point", "at a vertex of the triangle"));
         };
         let b_minus_a = unit_difference(a, b, e1);
         let c_perp = (e2 - e2.dot(ua) * ua).normalize_or_zero();
