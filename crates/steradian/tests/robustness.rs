@@ -191,7 +191,7 @@ fn area_estimator_stays_finite_for_a_receiver_1e252_away() {
         assert!(x.is_finite() && x >= 0.0, "finite sample {x}");
     }
     // Seen from 4e252 the triangle's irradiance is ~1e-505: it underflows to 0 both ways.
-    assert!(exact >= 0.0 && exact < 1e-300, "analytic E {exact}");
+    assert!((0.0..1e-300).contains(&exact), "analytic E {exact}");
 }
 
 #[test]
