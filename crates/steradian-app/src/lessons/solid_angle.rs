@@ -212,21 +212,21 @@ impl Lesson for SolidAngle {
         super::save_state(storage, self.id(), self);
     }
     fn apply_scene(&mut self, scene: &Scene) -> bool {
-        let Some(e) = scene.emitters.first() else {
+        let Some(e) = scene.emitters().first() else {
             return false;
         };
-        self.p = scene.receiver.point().to_array();
+        self.p = scene.receiver().point().to_array();
         self.preset = Some(e.shape().clone());
         true
     }
     fn scene(&self) -> Option<steradian::Result<Scene>> {
         Some((|| {
             let p = DVec3::from_array(self.p);
-            Ok(Scene {
-                receiver: Receiver::new(p, DVec3::Z)?,
-                sky: None,
-                emitters: vec![Emitter::new(self.shape()?, 1.0, true)?],
-            })
+            Scene::new(
+                Receiver::new(p, DVec3::Z)?,
+                None,
+                vec![Emitter::new(self.shape()?, 1.0, true)?],
+            )
         })())
     }
     fn as_any_mut(&mut self) -> &mut dyn Any {
