@@ -90,6 +90,8 @@ pub struct SteradianApp {
     shot_done: Arc<Mutex<Option<String>>>,
     shot_requested: bool,
     zoom_applied: bool,
+    /// The page's `#lesson-id` as last seen (web build; unused on the desktop).
+    seen_hash: Option<String>,
 }
 
 impl SteradianApp {
@@ -115,6 +117,7 @@ impl SteradianApp {
             shot_done: Arc::new(Mutex::new(None)),
             shot_requested: false,
             zoom_applied: false,
+            seen_hash: None,
         };
         if !app.options.fresh
             && let Some(storage) = cc.storage
@@ -171,6 +174,28 @@ impl SteradianApp {
                 true
             }
             None => false,
+        }
+    }
+
+    /// Keeps the page's `#lesson-id` and the open lesson in step (web build): a hash
+    /// the user changed (a link, a bookmark, the back button) opens its lesson, and
+    /// navigation inside the app writes the open lesson's id back. Ids are written with
+    /// hyphens (`#solid-angle`); underscores are accepted too.
+    pub fn sync_hash(&mut self, hash: Option<String>) -> Option<String> {
+        let hash = hash.unwrap_or_default();
+        let hash = hash.trim_start_matches('#').to_string();
+        if self.seen_hash.as_deref() != Some(hash.as_str()) {
+            if !hash.is_empty() && !self.open(&hash.replace('-', "_")) {
+                self.messages.push(format!("#{hash}: no such lesson"));
+            }
+            self.seen_hash = Some(hash);
+        }
+        let want = self.lesson().id().replace('_', "-");
+        if self.seen_hash.as_deref() == Some(want.as_str()) {
+            None
+        } else {
+            self.seen_hash = Some(want.clone());
+            Some(want)
         }
     }
 
@@ -475,6 +500,15 @@ impl eframe::App for SteradianApp {
             self.zoom_applied = true;
         }
         self.keys(&ctx);
+        #[cfg(target_arch = "wasm32")]
+        {
+            if let Some(new) = self.sync_hash(crate::web::location_hash()) {
+                crate::web::set_location_hash(&new);
+            }
+            // A link outside the canvas changes the hash without an input event: look
+            // again a few times a second.
+            ctx.request_repaint_after(std::time::Duration::from_millis(250));
+        }
         let lang = self.settings.lang;
         let cx = Cx {
             lang,

@@ -18,6 +18,8 @@ pub mod i18n;
 pub mod lessons;
 pub mod presets;
 pub mod sphere;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 pub use app::{Options, SteradianApp};
 
