@@ -17,11 +17,16 @@ fn main() {
         egui_wgpu::RendererOptions::default(),
     );
     println!("adapter: {}", rs.adapter.get_info().name);
-    let ids: Vec<&str> = steradian_app::lessons::registry()
+    let mut ids: Vec<&str> = steradian_app::lessons::registry()
         .iter()
         .map(|l| l.id())
         .collect();
-    for id in ids {
+    ids.push("solid_angle+points");
+    for name in ids {
+        let (id, with_points) = match name.split_once('+') {
+            Some((id, _)) => (id, true),
+            None => (name, false),
+        };
         let ctx = egui::Context::default();
         let mut cc = eframe::CreationContext::_new_kittest(ctx.clone());
         cc.wgpu_render_state = Some(rs.clone());
@@ -32,6 +37,9 @@ fn main() {
             ..Options::default()
         };
         let mut app = SteradianApp::new(&cc, options);
+        if with_points && let Some(l) = app.lesson_as::<steradian_app::lessons::SolidAngle>() {
+            l.show_points = true;
+        }
         let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1280.0, 800.0));
         let mut times = Vec::with_capacity(FRAMES);
         for i in 0..FRAMES {
@@ -91,7 +99,7 @@ fn main() {
         let mean = times.iter().sum::<f64>() / times.len() as f64;
         let q = |p: f64| times[((times.len() - 1) as f64 * p) as usize] * 1e3;
         println!(
-            "{id:16} layout+tessellate+prepare: mean {:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
+            "{name:20} layout+tessellate+prepare: mean {:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
             mean * 1e3,
             q(0.5),
             q(0.95),

@@ -31,6 +31,11 @@ pub struct SolidAngle {
     pub camera: Camera,
     /// Show a fixed demonstration set of sample points on the sphere.
     pub show_points: bool,
+    /// Show the receiver's normal (+Z) and tangent plane (horizon) at P.
+    pub show_horizon: bool,
+    /// The demo points, kept while P and r stay the same (no per-frame rebuild).
+    #[serde(skip)]
+    pub points_cache: Option<sphere::PointSet>,
     /// A shape taken from a preset (used until the controls are touched).
     #[serde(skip)]
     pub preset: Option<Shape>,
@@ -44,6 +49,8 @@ impl Default for SolidAngle {
             r: 1.0,
             camera: Camera::default(),
             show_points: false,
+            show_horizon: false,
+            points_cache: None,
             preset: None,
         }
     }
@@ -107,6 +114,20 @@ impl Lesson for SolidAngle {
         let shape = self.shape().ok();
         let radius = if cx.step >= 3 { self.r } else { 1.0 };
         let focus = shape.as_ref().map(|s| 0.5 * (p + sphere::anchor(s)));
+        let points = if self.show_points {
+            let fresh = sphere::demo_points_id(20_000, p, radius);
+            if self.points_cache.as_ref().is_none_or(|c| c.id != fresh) {
+                self.points_cache = Some(sphere::demo_points(
+                    20_000,
+                    p,
+                    radius,
+                    Color32::from_rgb(120, 255, 200),
+                ));
+            }
+            self.points_cache.clone()
+        } else {
+            None
+        };
         let scene = SphereScene {
             center: p,
             radius,
@@ -117,9 +138,8 @@ impl Lesson for SolidAngle {
                 Fill::None
             },
             focus,
-            points: self
-                .show_points
-                .then(|| sphere::demo_points(20_000, p, radius, Color32::from_rgb(120, 255, 200))),
+            horizon: self.show_horizon.then_some(DVec3::Z),
+            points: points.clone(),
             ..SphereScene::default()
         };
         let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
@@ -145,6 +165,11 @@ impl Lesson for SolidAngle {
             }
         }
         proj.text(&painter, p, "P", ui.visuals().text_color());
+        if self.show_horizon {
+            let n = p + 1.4 * radius * DVec3::Z;
+            proj.line(&painter, p, n, egui::Stroke::new(2.5, Color32::LIGHT_GREEN));
+            proj.text(&painter, n, "n", Color32::LIGHT_GREEN);
+        }
     }
 
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -189,6 +214,13 @@ impl Lesson for SolidAngle {
         ui.checkbox(
             &mut self.show_points,
             lang.tr("точки на сфере (демо)", "points on the sphere (demo)"),
+        );
+        ui.checkbox(
+            &mut self.show_horizon,
+            lang.tr(
+                "нормаль и горизонт приёмника",
+                "receiver normal and horizon",
+            ),
         );
         ui.label(lang.tr("Точка P", "Point P"));
         ui.horizontal(|ui| {

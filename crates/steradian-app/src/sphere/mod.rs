@@ -699,13 +699,19 @@ pub fn demo_points(n: usize, center: DVec3, radius: f64, color: egui::Color32) -
         })
         .collect();
     PointSet {
-        id: n as u64
-            ^ center.x.to_bits()
-            ^ center.y.to_bits().rotate_left(21)
-            ^ center.z.to_bits().rotate_left(42)
-            ^ radius.to_bits().rotate_left(7),
+        id: demo_points_id(n, center, radius),
         points: Arc::new(pts),
     }
+}
+
+/// The identity [`demo_points`] gives its set (to tell whether a cached set is current).
+#[must_use]
+pub fn demo_points_id(n: usize, center: DVec3, radius: f64) -> u64 {
+    n as u64
+        ^ center.x.to_bits()
+        ^ center.y.to_bits().rotate_left(21)
+        ^ center.z.to_bits().rotate_left(42)
+        ^ radius.to_bits().rotate_left(7)
 }
 
 /// A representative point of a shape (its centre or first vertex), for aiming the camera.
