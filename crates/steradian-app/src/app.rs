@@ -525,6 +525,11 @@ impl eframe::App for SteradianApp {
                         self.shot_requested = true;
                         self.request_screenshot(&ctx, path);
                     } else if self.shot_done.lock().ok().is_some_and(|s| s.is_some()) {
+                        // A scripted capture ends here; a window close can stall under
+                        // Xvfb, so the desktop build exits at once (nothing to save with --fresh).
+                        #[cfg(not(target_arch = "wasm32"))]
+                        std::process::exit(0);
+                        #[cfg(target_arch = "wasm32")]
                         ctx.send_viewport_cmd(egui::ViewportCommand::Close);
                     }
                 } else {
