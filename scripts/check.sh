@@ -12,6 +12,9 @@ echo "== cargo fmt --check"
 cargo fmt --all -- --check
 echo "== cargo clippy (native, -D warnings)"
 cargo clippy --workspace --all-targets --locked -- -D warnings
+echo "== cargo clippy (wasm32: the core without threads, the web app)"
+cargo clippy --locked -p steradian --no-default-features --lib --target wasm32-unknown-unknown -- -D warnings
+cargo clippy --locked -p steradian-app --lib --target wasm32-unknown-unknown -- -D warnings
 echo "== cargo test --workspace (unit, integration, doc tests)"
 set +e
 cargo test --workspace --locked 2>&1 | tee "$log"

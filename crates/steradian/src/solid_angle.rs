@@ -493,3 +493,62 @@ pub fn method(shape: &Shape) -> &'static str {
 pub fn fraction_of_sphere(omega: f64) -> f64 {
     omega / (4.0 * std::f64::consts::PI)
 }
+
+/// The area S = ω r² that a solid angle ω (sr) cuts from a sphere of radius r centred
+/// at its apex (lecture: ω = S / r²). Units: r in any length unit, S in that unit squared.
+///
+/// # Errors
+/// `omega: must be in [0, 4pi]`, `r: must be > 0`, a non-finite result.
+///
+/// ```
+/// // A hemisphere (2π sr) on a sphere of radius 3 is 18π.
+/// let s = steradian::solid_angle::area_on_sphere(std::f64::consts::TAU, 3.0).unwrap();
+/// assert!((s - 18.0 * std::f64::consts::PI).abs() < 1e-13);
+/// ```
+pub fn area_on_sphere(omega: f64, r: f64) -> Result<f64> {
+    check_omega_radius(omega, r)?;
+    crate::error::finite_result("area", omega * r * r)
+}
+
+/// The solid angle ω = S / r² (sr) of an area S on a sphere of radius r around the apex;
+/// S grows with r², ω does not.
+///
+/// # Errors
+/// `area: must be in [0, 4pi r^2]`, `r: must be > 0`, a non-finite result.
+///
+/// ```
+/// // The whole sphere: 4πr² / r² = 4π whatever r.
+/// let r = 7.5;
+/// let w = steradian::solid_angle::from_area_on_sphere(4.0 * std::f64::consts::PI * r * r, r).unwrap();
+/// assert!((w - 4.0 * std::f64::consts::PI).abs() < 1e-14);
+/// ```
+pub fn from_area_on_sphere(area: f64, r: f64) -> Result<f64> {
+    crate::error::finite("area", area)?;
+    crate::error::finite("r", r)?;
+    if !(r > 0.0) {
+        return Err(Error::invalid("r", format!("must be > 0 (got {r})")));
+    }
+    let omega = area / (r * r);
+    if !(area >= 0.0 && omega <= 4.0 * std::f64::consts::PI * (1.0 + 1e-15)) {
+        return Err(Error::invalid(
+            "area",
+            format!("must be in [0, 4pi r^2] (got {area})"),
+        ));
+    }
+    crate::error::finite_result("omega", omega)
+}
+
+fn check_omega_radius(omega: f64, r: f64) -> Result<()> {
+    crate::error::finite("omega", omega)?;
+    crate::error::finite("r", r)?;
+    if !(0.0..=4.0 * std::f64::consts::PI).contains(&omega) {
+        return Err(Error::invalid(
+            "omega",
+            format!("must be in [0, 4pi] (got {omega})"),
+        ));
+    }
+    if !(r > 0.0) {
+        return Err(Error::invalid("r", format!("must be > 0 (got {r})")));
+    }
+    Ok(())
+}
