@@ -254,6 +254,46 @@ pub fn disk_patch(radius: f64, distance: f64, tilt: f64) -> Result<SmallPatch> {
     small_patch(exact, approx)
 }
 
+/// The footprint dA = r² dω / cosθ that a thin cone of directions dω (sr) from P cuts
+/// from a plane at distance r along the cone's axis, tilted so that its normal makes
+/// the angle θ with the axis (lecture Fig. 4): the inverse of the small-patch form.
+/// Units: `distance` in any length unit, the area in that unit squared. Valid for a
+/// small dω (the cone's footprint is then a small ellipse of area r² dω / cosθ).
+///
+/// # Errors
+/// `domega: must be >= 0` (finite), `distance: must be > 0`, `cos_theta: must be in (0, 1]`
+/// (the plane must face the cone), a non-finite result.
+///
+/// ```
+/// // dω = 1e-4 sr at r = 2 on a plane tilted by 60°: dA = 4e-4 / 0.5 = 8e-4.
+/// let a = steradian::patch::footprint_area(1e-4, 2.0, 0.5).unwrap();
+/// assert!((a - 8e-4).abs() < 1e-19);
+/// ```
+pub fn footprint_area(domega: f64, distance: f64, cos_theta: f64) -> Result<f64> {
+    crate::error::finite("domega", domega)?;
+    crate::error::finite("distance", distance)?;
+    crate::error::finite("cos_theta", cos_theta)?;
+    if domega < 0.0 {
+        return Err(Error::invalid(
+            "domega",
+            format!("must be >= 0 (got {domega})"),
+        ));
+    }
+    if distance <= 0.0 {
+        return Err(Error::invalid(
+            "distance",
+            format!("must be > 0 (got {distance})"),
+        ));
+    }
+    if !(cos_theta > 0.0 && cos_theta <= 1.0) {
+        return Err(Error::invalid(
+            "cos_theta",
+            format!("must be in (0, 1] (got {cos_theta})"),
+        ));
+    }
+    crate::error::finite_result("area", distance * distance * domega / cos_theta)
+}
+
 #[cfg(test)]
 // Tests unwrap known-good inputs and compare exactly representable values exactly.
 #[allow(clippy::unwrap_used, clippy::float_cmp, clippy::too_many_lines)]
@@ -442,44 +482,4 @@ mod tests {
         let approx = PI * radius * radius * tilt.cos() / (d * d);
         assert!((p.approx - approx).abs() < 1e-15, "approx");
     }
-}
-
-/// The footprint dA = r² dω / cosθ that a thin cone of directions dω (sr) from P cuts
-/// from a plane at distance r along the cone's axis, tilted so that its normal makes
-/// the angle θ with the axis (lecture Fig. 4): the inverse of the small-patch form.
-/// Units: `distance` in any length unit, the area in that unit squared. Valid for a
-/// small dω (the cone's footprint is then a small ellipse of area r² dω / cosθ).
-///
-/// # Errors
-/// `domega: must be >= 0` (finite), `distance: must be > 0`, `cos_theta: must be in (0, 1]`
-/// (the plane must face the cone), a non-finite result.
-///
-/// ```
-/// // dω = 1e-4 sr at r = 2 on a plane tilted by 60°: dA = 4e-4 / 0.5 = 8e-4.
-/// let a = steradian::patch::footprint_area(1e-4, 2.0, 0.5).unwrap();
-/// assert!((a - 8e-4).abs() < 1e-19);
-/// ```
-pub fn footprint_area(domega: f64, distance: f64, cos_theta: f64) -> Result<f64> {
-    crate::error::finite("domega", domega)?;
-    crate::error::finite("distance", distance)?;
-    crate::error::finite("cos_theta", cos_theta)?;
-    if domega < 0.0 {
-        return Err(Error::invalid(
-            "domega",
-            format!("must be >= 0 (got {domega})"),
-        ));
-    }
-    if distance <= 0.0 {
-        return Err(Error::invalid(
-            "distance",
-            format!("must be > 0 (got {distance})"),
-        ));
-    }
-    if !(cos_theta > 0.0 && cos_theta <= 1.0) {
-        return Err(Error::invalid(
-            "cos_theta",
-            format!("must be in (0, 1] (got {cos_theta})"),
-        ));
-    }
-    crate::error::finite_result("area", distance * distance * domega / cos_theta)
 }
