@@ -28,7 +28,9 @@ if [ ! -x tests/web/node_modules/.bin/wasm-opt ]; then
 fi
 echo "== wasm-opt -Oz"
 before=$(stat -c %s web/pkg/steradian_app_bg.wasm)
-tests/web/node_modules/.bin/wasm-opt -Oz --all-features \
+tests/web/node_modules/.bin/wasm-opt -Oz \
+  --enable-bulk-memory --enable-multivalue --enable-mutable-globals \
+  --enable-nontrapping-float-to-int --enable-reference-types --enable-sign-ext \
   web/pkg/steradian_app_bg.wasm -o web/pkg/steradian_app_bg.opt.wasm
 mv web/pkg/steradian_app_bg.opt.wasm web/pkg/steradian_app_bg.wasm
 after=$(stat -c %s web/pkg/steradian_app_bg.wasm)

@@ -4,6 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Property tests draw from a fixed seed so that a run is reproducible.
+export PROPTEST_RNG_SEED=${PROPTEST_RNG_SEED:-20261213}
+
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 

@@ -9,6 +9,7 @@ import { spawn, execSync } from "node:child_process";
 import { mkdirSync, existsSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
+import { inflateSync } from "node:zlib";
 import { chromium } from "playwright-core";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -39,25 +40,67 @@ async function serve(port) {
   throw new Error("http.server did not start");
 }
 
-/** Fraction of pixels that differ from the most common colour, and the PNG itself. */
-async function canvasStats(page) {
-  return await page.evaluate(() => {
-    const c = document.getElementById("steradian_canvas");
-    const off = document.createElement("canvas");
-    off.width = c.width; off.height = c.height;
-    const g = off.getContext("2d");
-    g.drawImage(c, 0, 0);
-    const d = g.getImageData(0, 0, off.width, off.height).data;
-    const counts = new Map();
-    for (let i = 0; i < d.length; i += 16) {
-      const k = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
-      counts.set(k, (counts.get(k) || 0) + 1);
+/** Decodes an 8-bit RGB or RGBA PNG (what Chromium's screenshots are) into pixels. */
+function decodePng(buf) {
+  let pos = 8, width = 0, height = 0, channels = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const type = buf.toString("ascii", pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === "IHDR") {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      assert.equal(data[8], 8, "8-bit PNG");
+      channels = { 2: 3, 6: 4 }[data[9]];
+      assert.ok(channels, `colour type ${data[9]}`);
+    } else if (type === "IDAT") {
+      idat.push(data);
     }
-    let top = 0;
-    for (const v of counts.values()) top = Math.max(top, v);
-    const total = d.length / 16;
-    return { colours: counts.size, nonBackground: 1 - top / total, width: off.width, height: off.height };
-  });
+    pos += 12 + len;
+  }
+  const raw = inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const px = Buffer.alloc(stride * height);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let x = 0; x < stride; x++) {
+      const a = x >= channels ? px[y * stride + x - channels] : 0;
+      const b = y > 0 ? px[(y - 1) * stride + x] : 0;
+      const c = x >= channels && y > 0 ? px[(y - 1) * stride + x - channels] : 0;
+      let v = line[x];
+      if (f === 1) v += a;
+      else if (f === 2) v += b;
+      else if (f === 3) v += (a + b) >> 1;
+      else if (f === 4) {
+        const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      px[y * stride + x] = v & 255;
+    }
+  }
+  return { width, height, channels, px };
+}
+
+/** Colour statistics of a screenshot: distinct colours and the share of pixels that
+ *  differ from the most common one (a blank page has 1 colour and share 0). */
+function stats(png) {
+  const { width, height, channels, px } = decodePng(png);
+  const counts = new Map();
+  for (let i = 0; i < width * height; i += 3) {
+    const o = i * channels;
+    const k = (px[o] << 16) | (px[o + 1] << 8) | px[o + 2];
+    counts.set(k, (counts.get(k) || 0) + 1);
+  }
+  let top = 0;
+  for (const v of counts.values()) top = Math.max(top, v);
+  const total = Math.ceil((width * height) / 3);
+  return { colours: counts.size, nonBackground: 1 - top / total, pixels: px };
+}
+
+async function canvasStats(page) {
+  return stats(await page.screenshot());
 }
 
 test("the web app draws, follows hash links and changes the view", { timeout: 180_000 }, async () => {
@@ -88,7 +131,7 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     const firstFrameMs = Date.now() - t0;
     await page.screenshot({ path: path.join(out, "web-plane-angle.png") });
     assert.ok(first.nonBackground > 0.02 && first.colours > 20,
-      `the canvas stayed blank: ${JSON.stringify(first)}\n${logs.join("\n")}`);
+      `the canvas stayed blank: ${first.colours} colours, ${first.nonBackground} non-background\n${logs.join("\n")}`);
     console.log(`first non-blank frame after ${firstFrameMs} ms`);
 
     // Follow a hash link to the solid-angle lesson, as a student's bookmark would.
@@ -106,14 +149,16 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     for (let i = 0; i < 40; i++) {
       await page.waitForTimeout(250);
       second = await canvasStats(page);
-      if (Math.abs(second.nonBackground - first.nonBackground) > 0.005 ||
-          Math.abs(second.colours - first.colours) > 20) break;
+      let diff = 0;
+      for (let k = 0; k < first.pixels.length; k += 97) if (first.pixels[k] !== second.pixels[k]) diff++;
+      if (diff > first.pixels.length / 97 * 0.01) break;
     }
     await page.screenshot({ path: path.join(out, "web-solid-angle.png") });
     assert.equal(await page.evaluate(() => location.hash), "#solid-angle", "hash kept");
-    assert.ok(Math.abs(second.nonBackground - first.nonBackground) > 0.005 ||
-      Math.abs(second.colours - first.colours) > 20,
-      `the view did not change: ${JSON.stringify(first)} vs ${JSON.stringify(second)}`);
+    let changed = 0;
+    for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== second.pixels[i]) changed++;
+    assert.ok(changed > first.pixels.length * 0.01,
+      `the view did not change: ${changed} of ${first.pixels.length} bytes differ`);
   } finally {
     await browser.close();
     server.kill();
