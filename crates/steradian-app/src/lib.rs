@@ -17,6 +17,7 @@ pub mod format;
 pub mod i18n;
 pub mod lessons;
 pub mod presets;
+pub mod probe;
 pub mod sphere;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
@@ -50,4 +51,30 @@ pub fn start() {
             )
             .await;
     });
+}
+
+/// The web build's door to [`probe::converge_json`] for the browser test: the JSON of a
+/// convergence study (no timing), or the core's one-line error message as a JS error.
+///
+/// # Errors
+/// The core's message for bad input.
+#[cfg(target_arch = "wasm32")]
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn converge_json(
+    scene_toml: &str,
+    estimator: &str,
+    points: &str,
+    samples: u32,
+    runs: u32,
+    seed: u32,
+) -> Result<String, String> {
+    probe::converge_json(
+        scene_toml,
+        estimator,
+        points,
+        u64::from(samples),
+        runs,
+        u64::from(seed),
+    )
+    .map_err(|e| e.to_string())
 }
