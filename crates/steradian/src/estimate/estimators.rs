@@ -638,3 +638,253 @@ pub fn build_quadrature(kind: EstimatorKind, scene: &Scene) -> Result<Work> {
         (v, (nt * np) as u64)
     })))
 }
+
+// ---------------------------------------------------------------- traces ----
+
+/// The measure a traced sample's pdf is taken with respect to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// Solid angle at the receiver point (pdf in sr⁻¹).
+    SolidAngle,
+    /// Area on the emitter (pdf in m⁻²).
+    Area,
+}
+
+/// One sampled direction (or point on an emitter) of a Monte Carlo sample, taken apart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TracePart {
+    /// The emitter this part samples (light estimators); `None` for a hemisphere
+    /// estimator's direction (which sees the whole scene) or the sky's cosine sample.
+    pub emitter: Option<usize>,
+    /// The world unit direction from the receiver point P (toward `point` for area
+    /// sampling; zero if that point is P itself).
+    pub dir: DVec3,
+    /// Area sampling: the sampled point on the emitter.
+    pub point: Option<DVec3>,
+    /// The measure of `pdf`.
+    pub measure: Measure,
+    /// The sampler's pdf at this sample (sr⁻¹ or m⁻², see `measure`); 0 is a valid value.
+    pub pdf: f64,
+    /// cosθᵢ = n·ω at the receiver (not clipped).
+    pub cos_theta: f64,
+    /// The geometric factor of the integrand: max(0, cosθᵢ) for a solid-angle pdf,
+    /// G = max(0, cosθᵢ) |cosθₒ| / R² (m⁻²) for an area pdf.
+    pub geometry: f64,
+    /// The radiance reaching P along −ω from what this part samples (W m⁻² sr⁻¹; 0 on a
+    /// miss, from an emitter's back, or below the horizon).
+    pub radiance: f64,
+    /// The first emitter (scene order) whose shape the direction meets, ignoring which
+    /// side emits; for area sampling the sampled emitter itself.
+    pub hit: Option<usize>,
+    /// This part's contribution radiance × geometry / pdf exactly as the estimator
+    /// computes it; `None` for a zero pdf.
+    pub value: Option<f64>,
+}
+
+/// One Monte Carlo sample taken apart: its parts and the estimator's contribution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampleTrace {
+    /// The sample's contribution f/p, the very value the estimator engine averages
+    /// (`None` for a zero pdf, a counted zero contribution).
+    pub contribution: Option<f64>,
+    /// The directions or points the sample drew: one for a hemisphere estimator; one
+    /// per emitter (those wholly below the horizon left out) and one for the sky for a
+    /// light estimator.
+    pub parts: Vec<TracePart>,
+}
+
+/// An estimator that can also show what each of its samples drew.
+pub trait TraceEstimator: SampleEstimator {
+    /// The sample of points `u` (length [`SampleEstimator::dims`]) taken apart; its
+    /// `contribution` equals [`SampleEstimator::sample`] of the same `u` bit for bit.
+    fn trace(&self, u: &[[f64; 2]]) -> SampleTrace;
+}
+
+impl Hemisphere {
+    fn direction(&self, u: [f64; 2]) -> DirectionSample {
+        match self.warp {
+            Warp::Uniform => warps::sample_uniform_hemisphere(u),
+            Warp::Cosine => warps::sample_cosine_hemisphere(u),
+            Warp::ThetaPhi => warps::sample_theta_phi(u),
+            Warp::ThetaPhiNaive => warps::sample_theta_phi_naive(u),
+        }
+    }
+}
+
+impl TraceEstimator for Hemisphere {
+    fn trace(&self, u: &[[f64; 2]]) -> SampleTrace {
+        let contribution = self.sample(u);
+        let s = self.direction(u[0]);
+        let w = self.frame.to_world(s.dir);
+        let cos = s.dir.z;
+        let radiance = if cos > 0.0 {
+            self.scene.radiance(w)
+        } else {
+            0.0
+        };
+        SampleTrace {
+            contribution,
+            parts: vec![TracePart {
+                emitter: None,
+                dir: w,
+                point: None,
+                measure: Measure::SolidAngle,
+                pdf: s.pdf,
+                cos_theta: cos,
+                geometry: cos.max(0.0),
+                radiance,
+                hit: self.scene.emitters.iter().position(|e| e.hits(w)),
+                value: contribution,
+            }],
+        }
+    }
+}
+
+impl LightEstimator {
+    fn trace_emitter(&self, i: usize, e: &SampledEmitter, u: [f64; 2]) -> Option<TracePart> {
+        let p = self.receiver.point();
+        let n = self.receiver.normal();
+        let l = e.emitter.emitter.radiance();
+        let value = self.emitter_contribution(e, u);
+        match &e.sampler {
+            LightSampler::Area(a) => {
+                let s = a.sample(u);
+                let one_sided = !e.emitter.emitter.two_sided()
+                    || matches!(e.emitter.emitter.shape(), Shape::Sphere(_));
+                let lit = e.emitter.faces_p && !(one_sided && s.normal.dot(s.point - p) >= 0.0);
+                let dir = (s.point - p).normalize_or_zero();
+                Some(TracePart {
+                    emitter: Some(i),
+                    dir,
+                    point: Some(s.point),
+                    measure: Measure::Area,
+                    pdf: s.pdf,
+                    cos_theta: n.dot(dir),
+                    geometry: s.geometry_term(p, n),
+                    radiance: if lit { l } else { 0.0 },
+                    hit: Some(i),
+                    value,
+                })
+            }
+            LightSampler::Direction { sampler, test_hit } => {
+                let s = sampler.sample(u);
+                let ci = n.dot(s.dir);
+                let hit = !*test_hit || e.emitter.hits(s.dir);
+                Some(TracePart {
+                    emitter: Some(i),
+                    dir: s.dir,
+                    point: None,
+                    measure: Measure::SolidAngle,
+                    pdf: s.pdf,
+                    cos_theta: ci,
+                    geometry: ci.max(0.0),
+                    radiance: if e.emitter.faces_p && hit && ci > 0.0 {
+                        l
+                    } else {
+                        0.0
+                    },
+                    hit: hit.then_some(i),
+                    value,
+                })
+            }
+            LightSampler::Nothing => None,
+        }
+    }
+}
+
+impl TraceEstimator for LightEstimator {
+    fn trace(&self, u: &[[f64; 2]]) -> SampleTrace {
+        let contribution = self.sample(u);
+        let mut parts: Vec<TracePart> = self
+            .emitters
+            .iter()
+            .zip(u)
+            .enumerate()
+            .filter_map(|(i, (e, ui))| self.trace_emitter(i, e, *ui))
+            .collect();
+        if self.scene.sky.is_some() {
+            let s = warps::sample_cosine_hemisphere(u[self.emitters.len()]);
+            let w = self.frame.to_world(s.dir);
+            let radiance = self.scene.sky_radiance(s.dir.z);
+            parts.push(TracePart {
+                emitter: None,
+                dir: w,
+                point: None,
+                measure: Measure::SolidAngle,
+                pdf: s.pdf,
+                cos_theta: s.dir.z,
+                geometry: s.dir.z.max(0.0),
+                radiance,
+                hit: self.scene.emitters.iter().position(|e| e.hits(w)),
+                value: (s.pdf > 0.0).then_some(radiance * PI),
+            });
+        }
+        SampleTrace {
+            contribution,
+            parts,
+        }
+    }
+}
+
+/// Builds estimator `kind` for `scene` with per-sample traces: the same estimator, with
+/// the same samplers and the same contributions, as [`build_sample_estimator`].
+///
+/// # Errors
+/// As [`build_sample_estimator`]; [`Error::NotApplicable`] for `mis` and the
+/// quadrature rules, which have no single sampled direction per sample to show.
+pub fn build_trace_estimator(
+    kind: EstimatorKind,
+    scene: &Scene,
+) -> Result<Box<dyn TraceEstimator>> {
+    let prepared = PreparedScene::new(scene);
+    let receiver = *scene.receiver();
+    let frame = Frame::from_unit_normal(receiver.normal());
+    check_emitters(kind, scene.emitters())?;
+    let p = receiver.point();
+    let hemi = |warp| -> Result<Box<dyn TraceEstimator>> {
+        Ok(Box::new(Hemisphere {
+            scene: prepared.clone(),
+            frame,
+            warp,
+        }))
+    };
+    let light =
+        |make: &dyn Fn(&Emitter) -> Result<LightSampler>| -> Result<Box<dyn TraceEstimator>> {
+            let emitters = prepared
+                .emitters
+                .iter()
+                .enumerate()
+                .map(|(i, pe)| {
+                    Ok(SampledEmitter {
+                        emitter: pe.clone(),
+                        sampler: make(&pe.emitter)
+                            .map_err(|err| err.prefixed(&format!("emitter[{i}]")))?,
+                    })
+                })
+                .collect::<Result<Vec<_>>>()?;
+            Ok(Box::new(LightEstimator {
+                receiver,
+                frame,
+                emitters,
+                scene: prepared.clone(),
+            }))
+        };
+    match kind {
+        EstimatorKind::UniformHemisphere => hemi(Warp::Uniform),
+        EstimatorKind::CosineHemisphere => hemi(Warp::Cosine),
+        EstimatorKind::ThetaPhi => hemi(Warp::ThetaPhi),
+        EstimatorKind::ThetaPhiNaive => hemi(Warp::ThetaPhiNaive),
+        EstimatorKind::Area => light(&|e| area_sampler(p, e.shape()).map(LightSampler::Area)),
+        EstimatorKind::SolidAngle => light(&|e| solid_angle_sampler(p, e.shape(), false)),
+        EstimatorKind::SphericalTriangleArvo => light(&|e| solid_angle_sampler(p, e.shape(), true)),
+        EstimatorKind::ProjectedSolidAngle => light(&|e| {
+            projected_sampler(&receiver, e.shape()).map(|s| s.unwrap_or(LightSampler::Nothing))
+        }),
+        EstimatorKind::Mis | EstimatorKind::QuadratureMidpoint | EstimatorKind::QuadratureGauss => {
+            Err(Error::not_applicable(
+                kind.name(),
+                "no single sampled direction per sample to trace",
+            ))
+        }
+    }
+}

@@ -9,3 +9,4 @@ pub mod quadrature;
 pub mod runs;
 pub mod stats;
 pub mod study;
+pub mod trace;
