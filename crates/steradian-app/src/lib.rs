@@ -14,6 +14,7 @@ pub mod app;
 pub mod core_api;
 pub mod emitter;
 pub mod format;
+pub mod hemisphere;
 pub mod i18n;
 pub mod lessons;
 pub mod presets;

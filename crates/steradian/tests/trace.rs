@@ -312,3 +312,41 @@ fn mis_and_quadrature_are_not_traced() {
         "n = 0 is an error"
     );
 }
+
+#[test]
+fn relative_error_is_against_the_reference() {
+    // Two samples of a cosine-sampled uniform sky of L = 0.5 are both π L = E exactly
+    // (up to the pdf's rounding), so the relative error is at rounding level; against a
+    // reference twice as large it is −½.
+    let s = scene(DVec3::Z, true, vec![]);
+    let t = Tracer::new(
+        &s,
+        EstimatorKind::CosineHemisphere,
+        PointSet::Random,
+        2,
+        0,
+        2,
+    )
+    .expect("tracer");
+    let r = running(&t, 2);
+    let e = 0.5 * PI;
+    assert!(
+        r.relative_error(e).abs() < 1e-14,
+        "rel. error {}",
+        r.relative_error(e)
+    );
+    assert!(
+        (r.relative_error(2.0 * e) + 0.5).abs() < 1e-14,
+        "half the reference"
+    );
+    assert!(
+        (r.relative_error(0.0) - r.mean()).abs() < 1e-15,
+        "absolute error against 0"
+    );
+    assert_eq!(r.hit_rate(), Some(0.0), "no emitter, no hits");
+    assert_eq!(
+        RunningEstimate::new().hit_rate(),
+        None,
+        "no samples, no rate"
+    );
+}

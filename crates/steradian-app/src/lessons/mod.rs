@@ -11,13 +11,17 @@ use steradian::scene::Scene;
 use crate::i18n::Lang;
 
 mod footprint;
+mod irradiance;
 mod plane_angle;
+mod rectangle_light;
 mod small_patch;
 mod solid_angle;
 mod spherical_patch;
 
 pub use footprint::Footprint;
+pub use irradiance::Irradiance;
 pub use plane_angle::PlaneAngle;
+pub use rectangle_light::RectangleLight;
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
 pub use spherical_patch::SphericalPatch;
@@ -86,6 +90,8 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<SmallPatch>::default(),
         Box::<Footprint>::default(),
         Box::<SphericalPatch>::default(),
+        Box::<Irradiance>::default(),
+        Box::<RectangleLight>::default(),
     ]
 }
 

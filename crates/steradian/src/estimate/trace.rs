@@ -177,3 +177,17 @@ impl RunningEstimate {
         (self.count > 0).then(|| self.hits as f64 / self.count as f64)
     }
 }
+
+impl RunningEstimate {
+    /// The relative error (estimate − E) / |E| of the estimate against a reference E
+    /// (the absolute error estimate − E when E = 0); dimensionless.
+    #[must_use]
+    pub fn relative_error(&self, reference: f64) -> f64 {
+        let err = self.mean() - reference;
+        if reference == 0.0 {
+            err
+        } else {
+            err / reference.abs()
+        }
+    }
+}

@@ -1,0 +1,178 @@
+//! Drawing sampled directions: the colour of a sample's contribution with its legend,
+//! the unit-sphere points of traced directions, and a flat projected-hemisphere disc
+//! (orthographic view from above the receiver normal) for side-by-side panels, where
+//! several 3-D views in one frame would share the sphere view's single uniform buffer.
+//!
+//! Only colour mapping and view projection happen here; the directions, pdfs and
+//! contributions come from the core's traces (`steradian::estimate::trace`).
+
+use std::sync::Arc;
+
+use eframe::egui::{self, Color32, Pos2, Stroke};
+use glam::DVec3;
+use steradian::sampling::Frame;
+
+use crate::i18n::Lang;
+use crate::sphere::{PointInstance, PointSet};
+
+/// Colour of a sample miss (zero radiance).
+pub const MISS: Color32 = Color32::from_rgb(110, 110, 120);
+
+/// Colour of a sample that hit an emitter (hit/miss panels).
+pub const HIT: Color32 = Color32::from_rgb(255, 200, 40);
+
+const STOPS: [(f32, [u8; 3]); 4] = [
+    (0.0, [40, 60, 200]),
+    (0.5, [40, 200, 120]),
+    (0.75, [250, 220, 40]),
+    (1.0, [230, 40, 30]),
+];
+
+fn ramp(t: f32) -> Color32 {
+    let t = t.clamp(0.0, 1.0);
+    for w in STOPS.windows(2) {
+        let (t0, a) = w[0];
+        let (t1, b) = w[1];
+        if t <= t1 {
+            let s = (t - t0) / (t1 - t0);
+            let mix =
+                |x: u8, y: u8| (f32::from(x) + s * (f32::from(y) - f32::from(x))).round() as u8;
+            return Color32::from_rgb(mix(a[0], b[0]), mix(a[1], b[1]), mix(a[2], b[2]));
+        }
+    }
+    Color32::from_rgb(230, 40, 30)
+}
+
+/// The colour of a contribution `value` on a scale where `scale` (e.g. the exact E) is
+/// the middle of the ramp and 2 × `scale` or more its top; zero and zero-pdf samples
+/// (`None`) are grey.
+#[must_use]
+pub fn contribution_color(value: Option<f64>, scale: f64) -> Color32 {
+    match value {
+        Some(v) if v > 0.0 && scale > 0.0 => ramp((v / (2.0 * scale)) as f32),
+        _ => MISS,
+    }
+}
+
+/// A colour legend for [`contribution_color`]: 0 (grey), the ramp from 0⁺ to 2 × scale.
+pub fn legend(ui: &mut egui::Ui, title: &str, scale: f64, lang: Lang) {
+    ui.label(egui::RichText::new(title).small());
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(220.0, 14.0), egui::Sense::hover());
+    let painter = ui.painter_at(rect);
+    let steps = 44;
+    let w = rect.width() / steps as f32;
+    for k in 0..steps {
+        let t = (k as f32 + 0.5) / steps as f32;
+        let r = egui::Rect::from_min_size(
+            egui::pos2(rect.left() + w * k as f32, rect.top()),
+            egui::vec2(w + 0.5, rect.height()),
+        );
+        painter.rect_filled(r, 0.0, ramp(t));
+    }
+    ui.horizontal(|ui| {
+        ui.label(egui::RichText::new(lang.tr("0 (серый)", "0 (grey)")).small());
+        ui.label(
+            egui::RichText::new(format!(
+                "{} = {}",
+                lang.tr("середина", "middle"),
+                crate::format::number(scale)
+            ))
+            .small(),
+        );
+        ui.label(egui::RichText::new(format!("≥ {}", crate::format::number(2.0 * scale))).small());
+    });
+}
+
+/// Points on the sphere of radius `radius` about `center` at the unit directions
+/// `dirs`, each with its colour; `id` identifies the contents (see [`PointSet`]).
+#[must_use]
+pub fn direction_points(
+    id: u64,
+    center: DVec3,
+    radius: f64,
+    dirs: &[(DVec3, Color32)],
+) -> PointSet {
+    let pts = dirs
+        .iter()
+        .map(|(d, c)| PointInstance::new(center + radius * *d, 3.0, egui::Rgba::from(*c)))
+        .collect();
+    PointSet {
+        id,
+        points: Arc::new(pts),
+    }
+}
+
+/// A flat view of the receiver's hemisphere: direction ω drawn at (x, y) of its local
+/// coordinates (the orthographic projection along the normal, the "projected solid
+/// angle" disc: the area a region covers there is its ∫ cosθ dω).
+#[derive(Debug, Clone, Copy)]
+pub struct Disc {
+    /// Centre on screen.
+    pub center: Pos2,
+    /// Radius on screen, points.
+    pub radius: f32,
+    frame: Frame,
+}
+
+impl Disc {
+    /// A disc filling `rect` for a receiver with unit normal `normal`.
+    #[must_use]
+    pub fn new(rect: egui::Rect, normal: DVec3) -> Self {
+        Self {
+            center: rect.center(),
+            radius: 0.48 * rect.width().min(rect.height()),
+            frame: Frame::from_unit_normal(normal),
+        }
+    }
+
+    /// The screen position of unit direction `w`, `None` below the horizon.
+    #[must_use]
+    pub fn to_screen(&self, w: DVec3) -> Option<Pos2> {
+        let l = self.frame.to_local(w);
+        (l.z >= 0.0).then(|| {
+            egui::pos2(
+                self.center.x + self.radius * l.x as f32,
+                self.center.y - self.radius * l.y as f32,
+            )
+        })
+    }
+
+    /// The horizon circle and the θ = 30°, 60° rings.
+    pub fn background(&self, painter: &egui::Painter, color: Color32) {
+        painter.circle_filled(self.center, self.radius, color.gamma_multiply(0.12));
+        painter.circle_stroke(self.center, self.radius, Stroke::new(1.5, color));
+        for s in [0.5_f32, 0.866] {
+            painter.circle_stroke(
+                self.center,
+                self.radius * s,
+                Stroke::new(0.5, color.gamma_multiply(0.6)),
+            );
+        }
+    }
+
+    /// The outline of a polygon seen from `p`: each edge subdivided, its points'
+    /// directions projected (the parts below the horizon are left out).
+    pub fn outline(&self, painter: &egui::Painter, p: DVec3, verts: &[DVec3], stroke: Stroke) {
+        let n = verts.len();
+        let mut pts = Vec::new();
+        for i in 0..n {
+            let a = verts[i];
+            let b = verts[(i + 1) % n];
+            for k in 0..=24 {
+                let t = f64::from(k) / 24.0;
+                let w = (a + t * (b - a) - p).normalize_or_zero();
+                if let Some(q) = self.to_screen(w) {
+                    pts.push(q);
+                } else {
+                    if pts.len() >= 2 {
+                        painter.add(egui::Shape::line(std::mem::take(&mut pts), stroke));
+                    }
+                    pts.clear();
+                }
+            }
+        }
+        if pts.len() >= 2 {
+            painter.add(egui::Shape::line(pts, stroke));
+        }
+    }
+}

@@ -1,0 +1,351 @@
+//! UI tests of the sampled-directions lessons (irradiance, rectangle light): the
+//! readouts shown are the core's values for the same seed and N (the core's tracer and
+//! running estimate called directly here, the exact E from `Scene::evaluate`), sliders
+//! change them to the core's new values, the hit rate is the fraction of the core's
+//! hemisphere directions that meet the rectangle, and both lessons render snapshots
+//! with samples taken.
+
+mod common;
+use common as gpu;
+
+use eframe::egui;
+use eframe::egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use glam::DVec3;
+use steradian::estimate::estimators::EstimatorKind;
+use steradian::estimate::study::{Spec, converge_job};
+use steradian::estimate::trace::{RunningEstimate, Tracer};
+use steradian::sampling::points::PointSet;
+use steradian_app::format::readout_text;
+use steradian_app::lessons;
+use steradian_app::{Options, SteradianApp};
+
+fn harness(
+    test: &str,
+    lesson: &str,
+    step: Option<usize>,
+) -> Option<Harness<'static, SteradianApp>> {
+    let rs = gpu::render_state(test)?;
+    let options = Options {
+        lesson: Some(lesson.to_owned()),
+        fresh: true,
+        step,
+        ..Options::default()
+    };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+        .build_eframe(move |cc| SteradianApp::new(cc, options));
+    h.run();
+    Some(h)
+}
+
+/// Asserts that a label with exactly this text is shown.
+fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
+    assert!(
+        h.query_all_by_label(text).next().is_some(),
+        "expected a label {text:?} on screen"
+    );
+}
+
+/// The number in the label that starts with `prefix` (`prefix = value unit`).
+fn shown_value(h: &Harness<'_, SteradianApp>, prefix: &str) -> f64 {
+    let node = h
+        .query_all_by_label_contains(prefix)
+        .next()
+        .unwrap_or_else(|| panic!("a label starting {prefix:?}"));
+    // A label's text is its accesskit value (see kittest's `by_label`).
+    let a = node.accesskit_node();
+    let text = a.value().or_else(|| a.label()).unwrap_or_default();
+    let rest = text
+        .strip_prefix(prefix)
+        .unwrap_or_else(|| panic!("{text:?} starts with {prefix:?}"));
+    rest.trim_start_matches([' ', '='])
+        .split_whitespace()
+        .next()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("a number in {text:?}"))
+}
+
+/// The core's running estimate of the first `k` samples of a run.
+fn core_estimate(t: &Tracer, k: u64) -> RunningEstimate {
+    let mut r = RunningEstimate::new();
+    for s in t.samples(0, k) {
+        r.push(&s);
+    }
+    r
+}
+
+#[allow(clippy::unnecessary_wraps)] // the readouts take the core's Result
+fn ok(v: f64) -> steradian::Result<f64> {
+    Ok(v)
+}
+
+fn irradiance<'a>(h: &'a mut Harness<'_, SteradianApp>) -> &'a mut lessons::Irradiance {
+    h.state_mut()
+        .lesson_as::<lessons::Irradiance>()
+        .expect("the irradiance lesson is open")
+}
+
+fn assert_irradiance_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
+    let settings = irradiance(h).settings.clone();
+    let tracer = Tracer::new(
+        &settings.scene().expect("valid scene"),
+        settings.kind(),
+        settings.point_set(),
+        settings.seed,
+        0,
+        settings.samples,
+    )
+    .expect("tracer");
+    let est = core_estimate(&tracer, k);
+    let exact = settings
+        .scene()
+        .and_then(|s| s.evaluate())
+        .map(|e| e.irradiance);
+    assert_label(h, &format!("N = {k} / {}", settings.samples));
+    assert_label(h, &readout_text("оценка E", &ok(est.mean()), "W/m²"));
+    assert_label(h, &readout_text("ст. ошибка", &ok(est.std_error()), "W/m²"));
+    assert_label(h, &readout_text("точное E", &exact, "W/m²"));
+    let e = exact.expect("exact E");
+    assert_label(
+        h,
+        &readout_text("отн. ошибка", &ok(est.relative_error(e)), ""),
+    );
+    let shown = shown_value(h, "оценка E");
+    assert!(
+        (shown - est.mean()).abs() <= 1e-6 * est.mean().abs().max(1e-3),
+        "parsed estimate {shown} vs core {}",
+        est.mean()
+    );
+}
+
+#[test]
+fn irradiance_readouts_are_the_core_values_for_the_same_seed_and_n() {
+    let Some(mut h) = harness("irradiance_readouts", "irradiance", Some(3)) else {
+        return;
+    };
+    h.get_by_label("шаг").click();
+    h.run();
+    assert_eq!(
+        irradiance(&mut h).estimate().map(|e| e.count()),
+        Some(1),
+        "one step, one sample"
+    );
+    assert_irradiance_readouts(&mut h, 1);
+    irradiance(&mut h).take(299);
+    h.run();
+    assert_irradiance_readouts(&mut h, 300);
+    // Run to the end: the estimate is the engine's converge_job estimate at N.
+    let n = irradiance(&mut h).settings.samples;
+    irradiance(&mut h).take(n);
+    h.run();
+    let settings = irradiance(&mut h).settings.clone();
+    let mut job = converge_job(
+        &settings.scene().expect("scene"),
+        &Spec {
+            estimator: settings.kind(),
+            points: settings.point_set(),
+            samples: n,
+            runs: 1,
+            seed: settings.seed,
+        },
+    )
+    .expect("job");
+    job.step(u64::MAX).expect("runs");
+    let row = job.rows().last().copied().expect("a row");
+    assert_label(&h, &readout_text("оценка E", &ok(row.mean), "W/m²"));
+    assert_label(&h, &readout_text("ст. ошибка", &ok(row.std_error), "W/m²"));
+    let exact = settings
+        .scene()
+        .and_then(|s| s.evaluate())
+        .map(|e| e.irradiance);
+    assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
+    assert!(
+        (row.mean - exact.expect("E")).abs() < 5.0 * row.std_error + 1e-12,
+        "the estimate is within 5 std. errors of E"
+    );
+}
+
+#[test]
+fn irradiance_tilt_slider_changes_the_readouts_to_the_core_values() {
+    let Some(mut h) = harness("irradiance_tilt", "irradiance", None) else {
+        return;
+    };
+    h.get_by_role_and_label(Role::Slider, "наклон n, °")
+        .set_value_accesskit(40.0);
+    h.run();
+    let tilt = irradiance(&mut h).settings.tilt_deg;
+    assert!(
+        (tilt - 40.0).abs() < 1e-12,
+        "the slider set the tilt (got {tilt})"
+    );
+    irradiance(&mut h).take(200);
+    h.run();
+    assert_irradiance_readouts(&mut h, 200);
+    // The exact E of the tilted receiver, from a scene built here.
+    let s = irradiance(&mut h).settings.clone();
+    let t = 40f64.to_radians();
+    let receiver =
+        steradian::geometry::Receiver::new(DVec3::ZERO, DVec3::new(t.sin(), 0.0, t.cos()))
+            .expect("receiver");
+    let sky =
+        steradian::radiometry::Sky::new(steradian::radiometry::SkyModel::Uniform, s.sky_radiance)
+            .expect("sky");
+    let light = steradian::radiometry::Emitter::new(
+        steradian_app::emitter::EmitterParams::default()
+            .shape()
+            .expect("shape"),
+        s.light_radiance,
+        true,
+    )
+    .expect("emitter");
+    let scene = steradian::scene::Scene::new(receiver, Some(sky), vec![light]).expect("scene");
+    let exact = scene.evaluate().map(|e| e.irradiance);
+    assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
+}
+
+fn rectangle<'a>(h: &'a mut Harness<'_, SteradianApp>) -> &'a mut lessons::RectangleLight {
+    h.state_mut()
+        .lesson_as::<lessons::RectangleLight>()
+        .expect("the rectangle-light lesson is open")
+}
+
+fn assert_rectangle_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
+    let s = rectangle(h).settings.clone();
+    let scene = s.scene().expect("scene");
+    let exact = scene.evaluate().map(|e| e.irradiance);
+    assert_label(h, &readout_text("точное E", &exact, "W/m²"));
+    let e = exact.expect("E");
+    for kind in s.kinds() {
+        let t = Tracer::new(&scene, kind, s.point_set(), s.seed, 0, s.samples).expect("tracer");
+        let est = core_estimate(&t, k);
+        let name = kind.name();
+        assert_label(h, &format!("{name}: N = {k}"));
+        assert_label(
+            h,
+            &readout_text(&format!("{name}: E ≈"), &ok(est.mean()), "W/m²"),
+        );
+        assert_label(
+            h,
+            &readout_text(&format!("{name}: ст. ошибка"), &ok(est.std_error()), "W/m²"),
+        );
+        assert_label(
+            h,
+            &readout_text(
+                &format!("{name}: отн. ошибка"),
+                &ok(est.relative_error(e)),
+                "",
+            ),
+        );
+        if matches!(
+            kind,
+            EstimatorKind::CosineHemisphere | EstimatorKind::UniformHemisphere
+        ) {
+            // The fraction of the core's hemisphere directions that meet the rectangle.
+            let hits = t
+                .samples(0, k)
+                .iter()
+                .filter(|x| x.parts[0].hit.is_some())
+                .count();
+            let rate = hits as f64 / k as f64;
+            assert_label(
+                h,
+                &readout_text(&format!("{name}: доля попаданий"), &ok(rate), ""),
+            );
+            let shown = shown_value(h, &format!("{name}: доля попаданий"));
+            assert!(
+                (shown - rate).abs() < 1e-6,
+                "parsed hit rate {shown} vs {rate}"
+            );
+        }
+    }
+}
+
+#[test]
+fn rectangle_light_readouts_and_hit_rate_are_the_core_values() {
+    let Some(mut h) = harness("rectangle_readouts", "rectangle_light", Some(4)) else {
+        return;
+    };
+    h.get_by_label("шаг").click();
+    h.run();
+    assert_rectangle_readouts(&mut h, 1);
+    rectangle(&mut h).take(499);
+    h.run();
+    assert_rectangle_readouts(&mut h, 500);
+    // Uniform hemisphere sampling and Sobol' points.
+    rectangle(&mut h).settings.cosine = false;
+    rectangle(&mut h).settings.points = 2;
+    rectangle(&mut h).take(700);
+    h.run();
+    assert_eq!(
+        rectangle(&mut h).settings.point_set(),
+        PointSet::Sobol,
+        "sobol"
+    );
+    assert_rectangle_readouts(&mut h, 700);
+}
+
+#[test]
+fn rectangle_light_sliders_change_the_readouts_to_the_core_values() {
+    let Some(mut h) = harness("rectangle_sliders", "rectangle_light", Some(4)) else {
+        return;
+    };
+    h.get_by_role_and_label(Role::Slider, "высота")
+        .set_value_accesskit(2.0);
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "смещение")
+        .set_value_accesskit(0.7);
+    h.run();
+    let s = rectangle(&mut h).settings.clone();
+    assert!(
+        (s.height - 2.0).abs() < 1e-12,
+        "height set (got {})",
+        s.height
+    );
+    assert!(
+        (s.offset - 0.7).abs() < 1e-12,
+        "offset set (got {})",
+        s.offset
+    );
+    rectangle(&mut h).take(300);
+    h.run();
+    assert_rectangle_readouts(&mut h, 300);
+    // The exact E of a unit square 2 above, 0.7 off axis, from a scene built here.
+    let rect = steradian::geometry::Rectangle::new(
+        DVec3::new(0.2, 0.5, 2.0),
+        [DVec3::new(1.0, 0.0, 0.0), DVec3::new(0.0, -1.0, 0.0)],
+    )
+    .expect("rectangle");
+    let light =
+        steradian::radiometry::Emitter::new(steradian::geometry::Shape::Rectangle(rect), 1.0, true)
+            .expect("emitter");
+    let scene = steradian::scene::Scene::new(
+        steradian::geometry::Receiver::new(DVec3::ZERO, DVec3::Z).expect("receiver"),
+        None,
+        vec![light],
+    )
+    .expect("scene");
+    let exact = scene.evaluate().map(|e| e.irradiance);
+    assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
+}
+
+#[test]
+fn sampled_directions_render_snapshots() {
+    let mut failures = Vec::new();
+    for (id, steps) in [("irradiance", 3), ("rectangle_light", 4)] {
+        let Some(mut h) = harness("sampled_directions_snapshots", id, Some(steps)) else {
+            return;
+        };
+        match id {
+            "irradiance" => irradiance(&mut h).take(400),
+            _ => rectangle(&mut h).take(400),
+        }
+        h.run();
+        if let Err(e) = h.try_snapshot(format!("directions_{id}")) {
+            failures.push(format!("{id}: {e}"));
+        }
+    }
+    assert!(failures.is_empty(), "snapshot differences: {failures:#?}");
+}
