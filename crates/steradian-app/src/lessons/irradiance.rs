@@ -207,7 +207,6 @@ struct Run {
 }
 
 /// The irradiance lesson.
-#[derive(Default)]
 pub struct Irradiance {
     /// The inputs.
     pub settings: Settings,
@@ -216,6 +215,22 @@ pub struct Irradiance {
     /// Whether samples are being taken each frame.
     pub running: bool,
     run: Option<(Settings, steradian::Result<Run>)>,
+}
+
+impl Default for Irradiance {
+    fn default() -> Self {
+        Self {
+            settings: Settings::default(),
+            // From higher up than the default, so that a light above is seen face on.
+            camera: Camera {
+                pitch: 0.75,
+                distance: 7.0,
+                ..Camera::default()
+            },
+            running: false,
+            run: None,
+        }
+    }
 }
 
 impl Irradiance {
@@ -340,9 +355,11 @@ impl Lesson for Irradiance {
         } else {
             None
         };
+        let focus = shape.as_ref().map(|s| 0.4 * sphere::anchor(s));
         let scene = SphereScene {
             horizon: Some(n),
             shape,
+            focus,
             fill: Fill::Projection,
             points,
             ..SphereScene::default()
@@ -408,6 +425,10 @@ impl Lesson for Irradiance {
                 .x_axis_label("N")
                 .y_axis_label(cx.lang.tr("оценка E, Вт/м²", "estimate of E, W/m²"))
                 .allow_scroll(false)
+                .include_x(0.0)
+                .include_x(samples)
+                .include_y(0.0)
+                .include_y(2.0 * exact.unwrap_or(1.0))
                 .legend(egui_plot::Legend::default())
                 .show(ui, |plot| {
                     if let Some(e) = exact {
