@@ -206,6 +206,44 @@ fn irradiance_tilt_slider_changes_the_readouts_to_the_core_values() {
     assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
 }
 
+#[test]
+fn running_takes_a_fixed_number_of_samples_per_frame_and_pauses() {
+    let Some(mut h) = harness("irradiance_running", "irradiance", Some(3)) else {
+        return;
+    };
+    let per_frame = u64::from(irradiance(&mut h).settings.per_frame);
+    h.get_by_label("пуск").click();
+    for _ in 0..5 {
+        h.step();
+    }
+    let k = irradiance(&mut h).estimate().map_or(0, |e| e.count());
+    assert!(
+        k > 0 && k.is_multiple_of(per_frame),
+        "{k} samples, {per_frame} a frame"
+    );
+    h.get_by_label("пауза").click();
+    h.step();
+    h.step();
+    let paused = irradiance(&mut h).estimate().map_or(0, |e| e.count());
+    h.step();
+    h.step();
+    assert_eq!(
+        irradiance(&mut h).estimate().map(|e| e.count()),
+        Some(paused),
+        "no samples while paused"
+    );
+    assert!(!irradiance(&mut h).running, "paused");
+    h.run();
+    assert_irradiance_readouts(&mut h, paused);
+    h.get_by_label("сброс").click();
+    h.run();
+    assert_eq!(
+        irradiance(&mut h).estimate().map(|e| e.count()),
+        Some(0),
+        "reset"
+    );
+}
+
 fn rectangle<'a>(h: &'a mut Harness<'_, SteradianApp>) -> &'a mut lessons::RectangleLight {
     h.state_mut()
         .lesson_as::<lessons::RectangleLight>()

@@ -579,6 +579,9 @@ impl Lesson for Irradiance {
                     ui.selectable_value(&mut s.points, i, p.name());
                 }
             });
+        if s.point_set() == PointSet::Jittered {
+            super::rectangle_light::jittered_note(ui, lang);
+        }
         egui::ComboBox::from_label("N")
             .selected_text(s.samples.to_string())
             .show_ui(ui, |ui| {

@@ -325,6 +325,22 @@ impl RectangleLight {
     }
 }
 
+/// The caveat shown with jittered points: the strata are laid out for the whole run.
+pub(super) fn jittered_note(ui: &mut egui::Ui, lang: Lang) {
+    ui.label(
+        egui::RichText::new(lang.tr(
+            "jittered: страты рассчитаны на всё N, поэтому первые k < N точек покрывают \
+             лишь часть квадрата; промежуточная оценка — не оценка по k точкам, честна \
+             только итоговая при N.",
+            "jittered: the strata are laid out for the whole N, so the first k < N points \
+             cover part of the square only; the running estimate is not a k-point estimate, \
+             only the final one at N is.",
+        ))
+        .small()
+        .color(ui.visuals().warn_fg_color),
+    );
+}
+
 impl Lesson for RectangleLight {
     fn id(&self) -> &'static str {
         "rectangle_light"
@@ -419,6 +435,10 @@ impl Lesson for RectangleLight {
                 .x_axis_label("log10 N")
                 .y_axis_label(cx.lang.tr("log10 |отн. ошибка|", "log10 |relative error|"))
                 .allow_scroll(false)
+                .include_x(0.0)
+                .include_x((settings.samples as f64).log10())
+                .include_y(0.5)
+                .include_y(-4.0)
                 .legend(egui_plot::Legend::default())
                 .show(ui, |plot| {
                     for (i, m) in run.methods.iter().enumerate() {
@@ -558,6 +578,9 @@ impl Lesson for RectangleLight {
                     ui.selectable_value(&mut s.points, i, p.name());
                 }
             });
+        if s.point_set() == PointSet::Jittered {
+            jittered_note(ui, lang);
+        }
         egui::ComboBox::from_label("N")
             .selected_text(s.samples.to_string())
             .show_ui(ui, |ui| {
