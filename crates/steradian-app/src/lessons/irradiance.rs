@@ -215,6 +215,8 @@ pub struct Irradiance {
     /// Whether samples are being taken each frame.
     pub running: bool,
     run: Option<(Settings, steradian::Result<Run>)>,
+    /// Counts the runs made, so that the sphere view's point buffer is refilled per run.
+    generation: u64,
 }
 
 impl Default for Irradiance {
@@ -229,6 +231,7 @@ impl Default for Irradiance {
             },
             running: false,
             run: None,
+            generation: 0,
         }
     }
 }
@@ -251,6 +254,7 @@ impl Irradiance {
             history: Vec::new(),
         });
         self.run = Some((self.settings.clone(), run));
+        self.generation += 1;
         self.running = false;
     }
 
@@ -346,7 +350,7 @@ impl Lesson for Irradiance {
         let points = if cx.step >= 2 {
             run.map(|r| {
                 hemisphere::direction_points(
-                    r.estimate.count() ^ (self.settings.seed << 20),
+                    (self.generation << 32) | r.estimate.count(),
                     DVec3::ZERO,
                     1.0,
                     &r.dirs,
@@ -414,6 +418,18 @@ impl Lesson for Irradiance {
                 part.dir,
                 &format!("ω, cosθ = {}", number(part.cos_theta)),
                 color,
+            );
+        }
+        if cx.step >= 1 && run.is_some_and(|r| r.estimate.count() == 0) {
+            painter.text(
+                resp.rect.left_top() + egui::vec2(12.0, 12.0),
+                egui::Align2::LEFT_TOP,
+                cx.lang.tr(
+                    "«шаг» берёт одно направление, «пуск» — по нескольку за кадр",
+                    "\"step\" takes one direction, \"run\" a few per frame",
+                ),
+                egui::FontId::proportional(15.0),
+                ui.visuals().weak_text_color(),
             );
         }
         if cx.step >= 3
