@@ -164,6 +164,16 @@ pub fn disk_on_axis<T: Real>(d: T, r: T) -> T {
     two::<T>() * T::PI * (T::ONE - d / (d * d + r * r).sqrt())
 }
 
+/// The on-axis disk by the stable form Ω = 2πR²/(s(s + d)), s = √(d² + R²), in the
+/// same precision as [`disk_on_axis`] so that the two can be compared in f32. In
+/// steradians; d ≥ 0, R > 0. No difference of nearly equal numbers: the relative error
+/// stays a few ulps of the type at any distance (in f32 ≈ 1e−7 from d = R to 1e8 R, until
+/// d² overflows near 1.8e19 R).
+pub fn disk_on_axis_stable<T: Real>(d: T, r: T) -> T {
+    let s = (d * d + r * r).sqrt();
+    two::<T>() * T::PI * r * r / (s * (s + d))
+}
+
 /// The sphere cap: Ω = 2π(1 − √(1 − (R/d)²)) for a sphere of radius `r` seen from
 /// distance `d` > R from its centre. In steradians.
 ///

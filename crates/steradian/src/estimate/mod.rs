@@ -4,6 +4,7 @@
 pub mod engine;
 pub mod estimators;
 pub mod failure;
+pub mod gallery;
 pub mod prepared;
 pub mod quadrature;
 pub mod runs;
