@@ -10,17 +10,21 @@ use steradian::scene::Scene;
 
 use crate::i18n::Lang;
 
+pub mod failures;
 mod footprint;
 mod plane_angle;
 mod small_patch;
 mod solid_angle;
 mod spherical_patch;
+mod theta_phi;
 
+pub use failures::Failures;
 pub use footprint::Footprint;
 pub use plane_angle::PlaneAngle;
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
 pub use spherical_patch::SphericalPatch;
+pub use theta_phi::ThetaPhi;
 
 /// What a lesson gets from the app each frame.
 #[derive(Debug, Clone, Copy)]
@@ -86,6 +90,8 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<SmallPatch>::default(),
         Box::<Footprint>::default(),
         Box::<SphericalPatch>::default(),
+        Box::<ThetaPhi>::default(),
+        Box::<Failures>::default(),
     ]
 }
 

@@ -1,0 +1,217 @@
+//! UI tests of the (θ, φ) lesson and the failure gallery (`egui_kittest` on wgpu): the
+//! readouts shown equal the core's values computed directly, the sliders change them, each
+//! gallery entry computes its curves over frames to the core's values, and snapshots.
+
+mod common;
+use common as gpu;
+
+use eframe::egui;
+use eframe::egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use steradian::estimate::gallery::{self, Case, CaseJob};
+use steradian_app::format::readout_text;
+use steradian_app::i18n::Lang;
+use steradian_app::lessons::{self, failures};
+use steradian_app::{Options, SteradianApp};
+
+fn harness(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
+    let rs = gpu::render_state(test)?;
+    let options = Options {
+        lesson: Some(lesson.to_owned()),
+        fresh: true,
+        ..Options::default()
+    };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+        .build_eframe(move |cc| SteradianApp::new(cc, options));
+    h.run();
+    Some(h)
+}
+
+/// Asserts that a label with exactly this text is shown.
+fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
+    assert!(
+        h.query_all_by_label(text).next().is_some(),
+        "expected a label {text:?} on screen"
+    );
+}
+
+fn grid_values(n_theta: usize, n_phi: usize, l0: f64) -> gallery::ThetaPhiGrid {
+    gallery::theta_phi_cells(n_theta, n_phi, l0, true).expect("valid grid")
+}
+
+fn assert_theta_phi_readouts(h: &Harness<'_, SteradianApp>, n_theta: usize, n_phi: usize, l0: f64) {
+    let g = grid_values(n_theta, n_phi, l0);
+    assert_label(h, &readout_text("Σ ячеек", &Ok(g.sum), "W/m²"));
+    assert_label(h, &readout_text("π L0", &Ok(g.exact), "W/m²"));
+    assert_label(h, &readout_text("ошибка", &Ok(g.error), "W/m²"));
+    assert_label(
+        h,
+        &readout_text(
+            "закрытая форма πL0·Δθ/sinΔθ",
+            &gallery::theta_phi_midpoint_closed_form(n_theta, l0),
+            "W/m²",
+        ),
+    );
+}
+
+#[test]
+fn theta_phi_readouts_follow_the_sliders_and_equal_the_core() {
+    let Some(mut h) = harness("theta_phi_readouts", "theta_phi") else {
+        return;
+    };
+    assert_eq!(h.state().lesson().id(), "theta_phi", "--lesson opens it");
+    let (nt, np, l0) = {
+        let l = h
+            .state_mut()
+            .lesson_as::<lessons::ThetaPhi>()
+            .expect("the θφ lesson");
+        (l.n_theta, l.n_phi, l.l0)
+    };
+    assert_theta_phi_readouts(&h, nt, np, l0);
+    let before = grid_values(nt, np, l0).sum;
+
+    h.get_by_role_and_label(Role::Slider, "n_θ")
+        .set_value_accesskit(10.0);
+    h.run();
+    let nt2 = h
+        .state_mut()
+        .lesson_as::<lessons::ThetaPhi>()
+        .expect("the θφ lesson")
+        .n_theta;
+    assert_eq!(nt2, 10, "the slider set n_θ");
+    assert_theta_phi_readouts(&h, 10, np, l0);
+    let after = grid_values(10, np, l0).sum;
+    assert!(
+        after < before && after > std::f64::consts::PI,
+        "a finer θ grid moves the sum down towards π: {before} → {after}"
+    );
+
+    h.get_by_role_and_label(Role::Slider, "L0")
+        .set_value_accesskit(2.5);
+    h.run();
+    assert_theta_phi_readouts(&h, 10, np, 2.5);
+
+    // The last step shows the sum without sinθ and its limit 2π L0.
+    h.state_mut().set_step(3);
+    h.run();
+    let naive = gallery::theta_phi_cells(10, np, 2.5, false).expect("valid grid");
+    assert_label(&h, &readout_text("Σ без sinθ", &Ok(naive.sum), "W/m²"));
+    assert_label(
+        &h,
+        &readout_text(
+            "предел без sinθ 2π L0",
+            &Ok(gallery::theta_phi_naive_limit(2.5)),
+            "W/m²",
+        ),
+    );
+    let shown = h
+        .state_mut()
+        .lesson_as::<lessons::ThetaPhi>()
+        .expect("the θφ lesson")
+        .grid()
+        .expect("valid grid");
+    assert_eq!(
+        shown,
+        grid_values(10, np, 2.5),
+        "the lesson's cells are the core's"
+    );
+}
+
+#[test]
+fn theta_phi_all_steps_snapshot() {
+    let Some(mut h) = harness("theta_phi_all_steps_snapshot", "theta_phi") else {
+        return;
+    };
+    h.state_mut().set_step(3);
+    h.run();
+    h.snapshot("theta_phi_all_steps");
+}
+
+/// Clicks the gallery entry of `case` and steps frames until its curves are complete.
+fn run_case(h: &mut Harness<'_, SteradianApp>, case: Case) {
+    h.get_by_role_and_label(Role::Button, failures::case_title(case, Lang::Ru))
+        .click();
+    h.step();
+    let mut frames = 0;
+    while !h
+        .state_mut()
+        .lesson_as::<lessons::Failures>()
+        .expect("the gallery")
+        .is_done()
+    {
+        h.step();
+        frames += 1;
+        assert!(frames < 2000, "{}: the job ends", case.name());
+    }
+    // Settle: the readouts drawn after the last slice.
+    h.run();
+}
+
+#[test]
+fn every_gallery_entry_shows_finite_curves_equal_to_the_core() {
+    let Some(mut h) = harness("every_gallery_entry", "failures") else {
+        return;
+    };
+    assert_eq!(h.state().lesson().id(), "failures", "--lesson opens it");
+    for case in Case::ALL {
+        run_case(&mut h, case);
+        let mut direct = CaseJob::new(case).expect("case builds");
+        while !direct.is_done() {
+            direct.step(u64::MAX).expect("step");
+        }
+        let l = h
+            .state_mut()
+            .lesson_as::<lessons::Failures>()
+            .expect("the gallery");
+        assert_eq!(l.case(), case, "the click selected {}", case.name());
+        let job = l.job().expect("started").as_ref().expect("no error");
+        let shown = job.series().to_vec();
+        assert_eq!(
+            shown,
+            direct.series(),
+            "{}: the curves computed over frames equal the core's in one go",
+            case.name()
+        );
+        for s in &shown {
+            assert!(
+                s.points.len() >= 5,
+                "{}: {} has points",
+                case.name(),
+                s.label
+            );
+            assert!(
+                s.points.iter().flatten().all(|v| v.is_finite()),
+                "{}: {} is finite",
+                case.name(),
+                s.label
+            );
+            let [x, y] = *s.points.last().expect("a point");
+            if let Some(r) = (direct.reference() != 0.0).then(|| direct.reference()) {
+                assert_label(
+                    &h,
+                    &readout_text(failures::case_reference_name(case, Lang::Ru), &Ok(r), ""),
+                );
+            }
+            assert_label(
+                &h,
+                &readout_text(&failures::series_readout_name(s, x, Lang::Ru), &Ok(y), ""),
+            );
+        }
+    }
+}
+
+#[test]
+fn failures_snapshots_before_and_after_a_case() {
+    let Some(mut h) = harness("failures_snapshots", "failures") else {
+        return;
+    };
+    h.state_mut().set_step(2);
+    h.run();
+    run_case(&mut h, Case::Grazing);
+    h.snapshot("failures_grazing");
+    run_case(&mut h, Case::F32Distance);
+    h.snapshot("failures_f32_distance");
+}
