@@ -197,7 +197,11 @@ fn every_gallery_entry_shows_finite_curves_equal_to_the_core() {
             }
             assert_label(
                 &h,
-                &readout_text(&failures::series_readout_name(s, x, Lang::Ru), &Ok(y), ""),
+                &readout_text(
+                    &failures::series_readout_name(case, s, x, Lang::Ru),
+                    &Ok(y),
+                    "",
+                ),
             );
         }
     }
@@ -214,4 +218,6 @@ fn failures_snapshots_before_and_after_a_case() {
     h.snapshot("failures_grazing");
     run_case(&mut h, Case::F32Distance);
     h.snapshot("failures_f32_distance");
+    run_case(&mut h, Case::Pole);
+    h.snapshot("failures_pole");
 }

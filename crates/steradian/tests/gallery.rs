@@ -6,9 +6,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use glam::DVec3;
 use steradian::estimate::gallery::{
-    Case, CaseJob, f32_disk_errors, fallback_rel_rmse, grazing_irradiance, theta_phi_cells,
-    theta_phi_convergence, theta_phi_midpoint_closed_form, theta_phi_naive_closed_form,
-    theta_phi_naive_limit,
+    Case, CaseJob, f32_disk_errors, fallback_rel_rmse, grazing_irradiance, pole_points,
+    theta_phi_cells, theta_phi_convergence, theta_phi_midpoint_closed_form,
+    theta_phi_naive_closed_form, theta_phi_naive_limit,
 };
 use steradian::estimate::quadrature;
 use steradian::geometry::Receiver;
@@ -223,4 +223,28 @@ fn slicing_does_not_change_the_curves() {
         let b = run(case, 3000);
         assert_eq!(a.series(), b.series(), "{}: same points", case.name());
     }
+}
+
+#[test]
+fn uniform_theta_crowds_the_pole() {
+    let [tp, uh] = pole_points(20_000, 7).expect("valid");
+    assert_eq!(tp.len(), 20_000, "n points");
+    // Within 30° of the pole: sinθ < 1/2. Uniform θ: 1/3 of the points; uniform over
+    // the hemisphere: the cap's share 1 − cos 30° of the solid angle.
+    let share = |v: &[[f64; 2]]| {
+        v.iter().filter(|p| p[0].hypot(p[1]) < 0.5).count() as f64 / v.len() as f64
+    };
+    let (a, b) = (share(&tp), share(&uh));
+    assert!((a - 1.0 / 3.0).abs() < 0.015, "uniform θ share {a}");
+    let cap = 1.0 - (PI / 6.0).cos();
+    assert!(
+        (b - cap).abs() < 0.015,
+        "uniform hemisphere share {b} vs {cap}"
+    );
+    assert!(
+        tp.iter()
+            .chain(&uh)
+            .all(|p| p[0].hypot(p[1]) <= 1.0 + 1e-12),
+        "top views lie on the unit disk"
+    );
 }

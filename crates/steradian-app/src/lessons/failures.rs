@@ -26,6 +26,8 @@ pub struct Failures {
     pub selected: String,
     #[serde(skip)]
     job: Option<steradian::Result<CaseJob>>,
+    #[serde(skip)]
+    pole: Option<steradian::Result<[Vec<[f64; 2]>; 2]>>,
 }
 
 impl Default for Failures {
@@ -33,6 +35,7 @@ impl Default for Failures {
         Self {
             selected: Case::CloseLight.name().to_owned(),
             job: None,
+            pole: None,
         }
     }
 }
@@ -195,10 +198,37 @@ pub fn case_reference_name(case: Case, lang: Lang) -> &'static str {
     }
 }
 
-/// The readout name of a series' last point: `label @ x`.
+/// The symbol of a case's x axis in the readouts.
 #[must_use]
-pub fn series_readout_name(s: &Series, x: f64, lang: Lang) -> String {
-    format!("{} @ {}", series_label(s, lang), format::number(x))
+pub fn case_x_symbol(case: Case) -> &'static str {
+    match case {
+        Case::Grazing => "z",
+        Case::SmallPatch => "r",
+        Case::F32Distance => "d/R",
+        _ => "N",
+    }
+}
+
+/// The readout name of a series' last point: `label (x = …)`, N as an integer.
+#[must_use]
+pub fn series_readout_name(case: Case, s: &Series, x: f64, lang: Lang) -> String {
+    let xs = if x.fract() == 0.0 && x.abs() < 1e7 {
+        format!("{x:.0}")
+    } else {
+        format::number(x)
+    };
+    format!("{} ({} = {xs})", series_label(s, lang), case_x_symbol(case))
+}
+
+/// The number of points in each panel of the pole picture of case (d).
+pub const POLE_POINTS: u64 = 1500;
+
+fn linear_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
+    if mark.step_size >= 0.099 {
+        format!("{:.1}", mark.value)
+    } else {
+        String::new()
+    }
 }
 
 fn pow10_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
@@ -252,18 +282,93 @@ impl Failures {
         false
     }
 
+    /// The pole picture of case (d): the top views of uniform (θ, φ) and of uniform
+    /// hemisphere directions, from the core.
+    fn pole_picture(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let pts = self
+            .pole
+            .get_or_insert_with(|| {
+                steradian::estimate::gallery::pole_points(
+                    POLE_POINTS,
+                    steradian::estimate::gallery::GALLERY_SEED,
+                )
+            })
+            .as_ref();
+        let Ok([tp, uh]) = pts else {
+            return;
+        };
+        let circle: Vec<[f64; 2]> = (0..=128)
+            .map(|k| {
+                let a = std::f64::consts::TAU * f64::from(k) / 128.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        let panel = |ui: &mut egui::Ui, id: &str, name: &str, v: &[[f64; 2]], c: Color32| {
+            Plot::new(id)
+                .data_aspect(1.0)
+                .show_axes(false)
+                .show_grid(false)
+                .allow_drag(false)
+                .allow_zoom(false)
+                .allow_scroll(false)
+                .legend(Legend::default())
+                .show(ui, |p| {
+                    p.line(Line::new("", PlotPoints::from(circle.clone())).color(Color32::GRAY));
+                    p.points(
+                        egui_plot::Points::new(name, v.to_vec())
+                            .radius(1.2)
+                            .color(c),
+                    );
+                });
+        };
+        let w = ui.available_width();
+        let h = ui.available_height();
+        ui.horizontal(|ui| {
+            ui.allocate_ui(egui::vec2(0.5 * w - 4.0, h), |ui| {
+                panel(
+                    ui,
+                    "pole_theta_phi",
+                    cx.lang.tr("равномерные θ, φ", "uniform θ, φ"),
+                    tp,
+                    Color32::from_rgb(255, 110, 60),
+                );
+            });
+            if cx.step >= 1 {
+                ui.allocate_ui(egui::vec2(0.5 * w - 4.0, h), |ui| {
+                    panel(
+                        ui,
+                        "pole_hemisphere",
+                        cx.lang
+                            .tr("равномерно по полусфере", "uniform on the hemisphere"),
+                        uh,
+                        Color32::from_rgb(90, 200, 120),
+                    );
+                });
+            }
+        });
+    }
+
     fn plot(&self, ui: &mut egui::Ui, cx: Cx) {
         let case = self.case();
         let (log_x, log_y) = case.log_axes();
         let (xl, yl) = case_axes(case, cx.lang);
-        let mut plot = Plot::new(("failures_plot", case.name()))
+        let mut plot = Plot::new(("failures_plot", case.name()));
+        if !log_x {
+            // Linear x from −0.7 to 0.7: let the 0.1 marks carry labels.
+            plot = plot.custom_x_axes(vec![
+                egui_plot::AxisHints::new_x().label_spacing(30.0..=40.0),
+            ]);
+        }
+        let mut plot = plot
             .legend(Legend::default())
             .x_axis_label(xl)
             .y_axis_label(yl)
             .allow_scroll(false);
-        if log_x {
-            plot = plot.x_axis_formatter(pow10_label);
-        }
+        plot = if log_x {
+            plot.x_axis_formatter(pow10_label)
+        } else {
+            plot.x_axis_formatter(linear_label)
+        };
         if log_y {
             plot = plot.y_axis_formatter(pow10_label);
         }
@@ -368,7 +473,18 @@ impl Lesson for Failures {
         if cx.step >= 2 {
             ui.label(egui::RichText::new(case_why(case, cx.lang)).strong());
         }
-        self.plot(ui, cx);
+        if case == Case::Pole && self.job.is_some() {
+            let h = ui.available_height();
+            let w = ui.available_width();
+            ui.allocate_ui(egui::vec2(w, 0.6 * h), |ui| self.plot(ui, cx));
+            ui.label(cx.lang.tr(
+                "Вид сверху (точка на радиусе sinθ): равномерные θ, φ сгущаются у полюса.",
+                "Top view (a point at radius sinθ): uniform θ, φ crowd the pole.",
+            ));
+            self.pole_picture(ui, cx);
+        } else {
+            self.plot(ui, cx);
+        }
     }
 
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -405,7 +521,7 @@ impl Lesson for Failures {
                 }
                 for s in job.series() {
                     if let Some(&[x, y]) = s.points.last() {
-                        readout(ui, &series_readout_name(s, x, lang), &Ok(y), "");
+                        readout(ui, &series_readout_name(current, s, x, lang), &Ok(y), "");
                     }
                 }
             }

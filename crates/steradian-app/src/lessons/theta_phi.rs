@@ -29,6 +29,8 @@ pub struct ThetaPhi {
     pub n_phi: usize,
     /// Sky radiance L₀, W m⁻² sr⁻¹.
     pub l0: f64,
+    /// Colour the cells by L₀ cosθ dθ dφ, the contribution with sinθ forgotten.
+    pub forget_sin: bool,
     #[serde(skip)]
     cache: Option<Cache>,
 }
@@ -47,6 +49,7 @@ impl Default for ThetaPhi {
             n_theta: 6,
             n_phi: 12,
             l0: 1.0,
+            forget_sin: false,
             cache: None,
         }
     }
@@ -68,7 +71,14 @@ fn ramp(t: f64) -> Color32 {
 }
 
 /// The colour bar of the cells' contributions, 0 to `max`, at the right of `rect`.
-fn draw_legend(painter: &egui::Painter, rect: egui::Rect, legend_w: f32, max: f64, text: Color32) {
+fn draw_legend(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    legend_w: f32,
+    max: f64,
+    text: Color32,
+    forget_sin: bool,
+) {
     let font = egui::FontId::proportional(14.0);
     let x0 = rect.right() - legend_w + 10.0;
     let (y0, y1) = (rect.top() + 40.0, rect.bottom() - 60.0);
@@ -85,7 +95,11 @@ fn draw_legend(painter: &egui::Painter, rect: egui::Rect, legend_w: f32, max: f6
     painter.text(
         Pos2::new(x0, y0 - 26.0),
         egui::Align2::LEFT_BOTTOM,
-        "L0 cosθ sinθ dθ dφ, W/m²",
+        if forget_sin {
+            "L0 cosθ dθ dφ, W/m²"
+        } else {
+            "L0 cosθ sinθ dθ dφ, W/m²"
+        },
         egui::FontId::proportional(11.0),
         text,
     );
@@ -168,7 +182,11 @@ impl ThetaPhi {
         let (nt, np) = (self.n_theta, self.n_phi);
         let dt = FRAC_PI_2 / nt as f64;
         let dp = TAU / np as f64;
-        let grid = cache.grid.as_ref().ok();
+        let grid = if self.forget_sin {
+            cache.naive.as_ref().ok()
+        } else {
+            cache.grid.as_ref().ok()
+        };
         let max = grid.map_or(0.0, |g| g.cells.iter().copied().fold(0.0, f64::max));
         // Cells as one mesh of small trapezoids (each cell split in φ so that every piece
         // is convex and the arcs look round).
@@ -258,6 +276,7 @@ impl ThetaPhi {
                 legend_w,
                 max,
                 ui.visuals().strong_text_color(),
+                self.forget_sin,
             );
         }
     }
@@ -449,6 +468,13 @@ impl Lesson for ThetaPhi {
         ui.add(egui::Slider::new(&mut self.n_theta, 1..=64).text("n_θ"));
         ui.add(egui::Slider::new(&mut self.n_phi, 1..=128).text("n_φ"));
         ui.add(egui::Slider::new(&mut self.l0, 0.1..=10.0).text("L0"));
+        ui.checkbox(
+            &mut self.forget_sin,
+            lang.tr(
+                "цвет без sinθ: L0 cosθ dθ dφ",
+                "colour without sinθ: L0 cosθ dθ dφ",
+            ),
+        );
     }
 
     fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {

@@ -20,6 +20,7 @@ use crate::naive;
 use crate::patch;
 use crate::radiometry::{self, Emitter, Sky, SkyModel};
 use crate::sampling::points::PointSet;
+use crate::sampling::warps;
 use crate::scene::Scene;
 use crate::solid_angle;
 
@@ -379,7 +380,12 @@ pub fn f32_disk_errors(d: f64) -> Result<[f64; 3]> {
     ])
 }
 
-/// Case (g): the relative RMSE over [`GALLERY_RUNS`] seeds of pbrt-v4's small-rectangle
+/// Runs per N of case (g)'s fallback curve: fewer than [`GALLERY_RUNS`] so that its
+/// largest point (4096 samples a run) stays a few milliseconds of one frame; the bias it
+/// shows is far above the noise.
+pub const FALLBACK_RUNS: u32 = 4;
+
+/// Case (g): the relative RMSE over [`FALLBACK_RUNS`] seeds of pbrt-v4's small-rectangle
 /// fallback ([`area_points_with_solid_angle_pdf`]) with `n` samples on the thin strip of
 /// [`case_scene`]`(SmallRectangleFallback)`; it tends to the bias, ≈ 0.64.
 ///
@@ -392,7 +398,7 @@ pub fn fallback_rel_rmse(n: u64) -> Result<f64> {
     };
     let exact = scene.evaluate()?.irradiance;
     let mut sq = 0.0;
-    for run in 0..GALLERY_RUNS {
+    for run in 0..FALLBACK_RUNS {
         let w = area_points_with_solid_angle_pdf(
             scene.receiver(),
             rect,
@@ -403,7 +409,29 @@ pub fn fallback_rel_rmse(n: u64) -> Result<f64> {
         let e = w.mean() - exact;
         sq += e * e;
     }
-    Ok((sq / f64::from(GALLERY_RUNS)).sqrt() / exact)
+    Ok((sq / f64::from(FALLBACK_RUNS)).sqrt() / exact)
+}
+
+/// Case (d), the picture: `n` directions of uniform (θ, φ) sampling
+/// ([`warps::sample_theta_phi`]) and `n` of uniform hemisphere sampling
+/// ([`warps::sample_uniform_hemisphere`]) from the same random points of `seed`, each as
+/// its top view (x, y) = (sinθ cosφ, sinθ sinφ) on the unit disk. Uniform θ puts a third
+/// of the points within 30° of the pole, whose cap is only 1 − cos 30° = 13.4 % of the
+/// hemisphere's solid angle.
+///
+/// # Errors
+/// `n: must be > 0` (and the point set's own limits).
+pub fn pole_points(n: u64, seed: u64) -> Result<[Vec<[f64; 2]>; 2]> {
+    let points = PointSet::Random.generator(seed, 0, 0, n)?;
+    let mut tp = Vec::with_capacity(usize::try_from(n).unwrap_or(0));
+    let mut uh = Vec::with_capacity(tp.capacity());
+    for u in points.iter_from(0) {
+        let a = warps::sample_theta_phi(u).dir;
+        let b = warps::sample_uniform_hemisphere(u).dir;
+        tp.push([a.x, a.y]);
+        uh.push([b.x, b.y]);
+    }
+    Ok([tp, uh])
 }
 
 fn log_xs(lo: f64, hi: f64, n: usize) -> Vec<f64> {
@@ -477,8 +505,13 @@ impl CaseJob {
                 let j0 = study(bad, PointSet::Random, n)?;
                 let j1 = study(good, good_points, n)?;
                 let reference = j0.reference();
+                let good_label = if good_points == PointSet::Jittered {
+                    "solid-angle, jittered"
+                } else {
+                    good.name()
+                };
                 (
-                    vec![s(bad.name(), true), s(good.name(), false)],
+                    vec![s(bad.name(), true), s(good_label, false)],
                     vec![
                         Part::Converge { series: 0, job: j0 },
                         Part::Converge { series: 1, job: j1 },
@@ -573,7 +606,7 @@ impl CaseJob {
                             series: 0,
                             xs,
                             next: 0,
-                            cost: Box::new(|n| n as u64 * u64::from(GALLERY_RUNS)),
+                            cost: Box::new(|n| n as u64 * u64::from(FALLBACK_RUNS)),
                             f: Box::new(|n| fallback_rel_rmse(n as u64)),
                         },
                         Part::Converge { series: 1, job: j1 },
