@@ -175,6 +175,13 @@ fn every_gallery_entry_shows_finite_curves_equal_to_the_core() {
             "{}: the curves computed over frames equal the core's in one go",
             case.name()
         );
+        if let Some(omega) = direct.solid_angle() {
+            assert_label(&h, &readout_text("Ω источника", &Ok(omega), "sr"));
+        }
+        if case == Case::TinyFarLight {
+            let p = direct.hemisphere_hit_probability().expect("a light");
+            assert_label(&h, &readout_text("вероятность попадания Ω/2π", &Ok(p), ""));
+        }
         for s in &shown {
             assert!(
                 s.points.len() >= 5,

@@ -248,3 +248,29 @@ fn uniform_theta_crowds_the_pole() {
         "top views lie on the unit disk"
     );
 }
+
+#[test]
+fn the_tiny_far_light_is_hit_once_in_millions() {
+    let job = CaseJob::new(Case::TinyFarLight).expect("case builds");
+    // On-axis square of side s at distance d: Ω = 4 asin((s/2)² / ((s/2)² + d²)).
+    let q = 0.005f64 * 0.005;
+    let exact = 4.0 * (q / (q + 100.0)).asin();
+    let omega = job.solid_angle().expect("a light");
+    assert!(close(omega, exact, 1e-12), "Ω {omega} vs {exact}");
+    let p = job.hemisphere_hit_probability().expect("a light");
+    assert!(close(p, exact / (2.0 * PI), 1e-12), "hit probability {p}");
+    assert!(p < 1e-6, "one in millions: {p}");
+    let fallback = CaseJob::new(Case::SmallRectangleFallback).expect("case builds");
+    let o = fallback.solid_angle().expect("a light");
+    assert!(
+        (5.8e-4..6.0e-4).contains(&o),
+        "the strip is below pbrt's 1e-3 sr: {o}"
+    );
+    assert!(
+        CaseJob::new(Case::Grazing)
+            .expect("case builds")
+            .solid_angle()
+            .is_none(),
+        "an analytic case has no light"
+    );
+}

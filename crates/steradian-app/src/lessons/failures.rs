@@ -519,6 +519,24 @@ impl Lesson for Failures {
                         "",
                     );
                 }
+                if let Some(omega) = job.solid_angle() {
+                    readout(
+                        ui,
+                        lang.tr("Ω источника", "Ω of the light"),
+                        &Ok(omega),
+                        "sr",
+                    );
+                }
+                if current == Case::TinyFarLight
+                    && let Some(p) = job.hemisphere_hit_probability()
+                {
+                    readout(
+                        ui,
+                        lang.tr("вероятность попадания Ω/2π", "hit probability Ω/2π"),
+                        &Ok(p),
+                        "",
+                    );
+                }
                 for s in job.series() {
                     if let Some(&[x, y]) = s.points.last() {
                         readout(ui, &series_readout_name(current, s, x, lang), &Ok(y), "");

@@ -281,6 +281,7 @@ enum Part {
 pub struct CaseJob {
     case: Case,
     reference: f64,
+    omega: Option<f64>,
     series: Vec<Series>,
     parts: Vec<Part>,
     current: usize,
@@ -615,9 +616,17 @@ impl CaseJob {
                 )
             }
         };
+        let omega = match case_scene(case) {
+            Ok(scene) => match scene.emitters().first() {
+                Some(e) => Some(solid_angle::of_shape(scene.receiver().point(), e.shape())?),
+                None => None,
+            },
+            Err(_) => None,
+        };
         Ok(Self {
             case,
             reference,
+            omega,
             series,
             parts,
             current: 0,
@@ -635,6 +644,20 @@ impl CaseJob {
     #[must_use]
     pub fn reference(&self) -> f64 {
         self.reference
+    }
+
+    /// The solid angle Ω (sr) of the case's light seen from the receiver
+    /// ([`solid_angle::of_shape`]); `None` for cases without a light.
+    #[must_use]
+    pub fn solid_angle(&self) -> Option<f64> {
+        self.omega
+    }
+
+    /// The chance Ω/2π that one uniform hemisphere direction hits the light (for a light
+    /// wholly above the horizon); `None` for cases without a light.
+    #[must_use]
+    pub fn hemisphere_hit_probability(&self) -> Option<f64> {
+        self.omega.map(|o| o / TAU)
     }
 
     /// The curves so far.
