@@ -228,3 +228,42 @@ fn failures_snapshots_before_and_after_a_case() {
     run_case(&mut h, Case::Pole);
     h.snapshot("failures_pole");
 }
+
+#[test]
+fn both_lessons_render_in_english() {
+    let Some(mut h) = harness("both_lessons_in_english", "theta_phi") else {
+        return;
+    };
+    h.get_by_label("English").click();
+    h.run();
+    assert_eq!(h.state().settings.lang, Lang::En, "the switch sets English");
+    h.state_mut().set_step(3);
+    h.run();
+    let g = grid_values(6, 12, 1.0);
+    assert_label(&h, &readout_text("Σ of the cells", &Ok(g.sum), "W/m²"));
+    assert_label(&h, "Spherical coordinates and E = πL0");
+
+    let Some(mut h) = harness("both_lessons_in_english", "failures") else {
+        return;
+    };
+    h.get_by_label("English").click();
+    h.run();
+    h.state_mut().set_step(2);
+    h.run();
+    assert_label(&h, "Where methods fail");
+    for case in [Case::TinyFarLight, Case::Pole, Case::F32Distance] {
+        h.get_by_role_and_label(Role::Button, failures::case_title(case, Lang::En))
+            .click();
+        h.step();
+        while !h
+            .state_mut()
+            .lesson_as::<lessons::Failures>()
+            .expect("the gallery")
+            .is_done()
+        {
+            h.step();
+        }
+        h.run();
+        assert_label(&h, failures::case_why(case, Lang::En));
+    }
+}
