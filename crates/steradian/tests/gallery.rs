@@ -206,6 +206,15 @@ fn every_case_gives_finite_curves_and_the_failure_shows() {
                 for p in &job.series()[0].points {
                     assert!(close(p[1], 1.0 / (p[0] * p[0]), 1e-12), "dA/r² at {}", p[0]);
                 }
+                for p in &job.series()[2].points {
+                    let exact = 4.0 * (1.0 / (1.0 + 4.0 * p[0] * p[0])).asin();
+                    let rel = (1.0 / (p[0] * p[0]) / exact - 1.0).abs();
+                    assert!(close(p[1], rel, 1e-9), "relative error at r = {}", p[0]);
+                }
+                // Far away the error follows (s/r)²/4 (the guide's 1 % at s/r = 0.2).
+                let far = job.series()[2].points.last().expect("a point");
+                let law = 0.25 / (far[0] * far[0]);
+                assert!(close(far[1], law, 0.01), "{} vs (s/r)²/4 = {law}", far[1]);
             }
             Case::Grazing | Case::F32Distance => {}
         }

@@ -165,7 +165,7 @@ pub fn case_axes(case: Case, lang: Lang) -> (&'static str, &'static str) {
         ),
         Case::SmallPatch => (
             lang.tr("расстояние r (s = 1)", "distance r (s = 1)"),
-            "ω, sr",
+            lang.tr("ω, ср;  |отн. ошибка|", "ω, sr;  |relative error|"),
         ),
         Case::F32Distance => ("d/R", lang.tr("|отн. ошибка|", "|relative error|")),
     }
@@ -179,6 +179,10 @@ pub fn series_label(s: &Series, lang: Lang) -> &'static str {
         "Lambert, unclipped" => lang.tr("Ламберт без отсечения", "Lambert, unclipped"),
         "clipped at the horizon" => lang.tr("с отсечением по горизонту", "clipped at the horizon"),
         "exact ω" => lang.tr("точный ω", "exact ω"),
+        "|relative error| of dA cosθ / r²" => lang.tr(
+            "|отн. ошибка| dA cosθ / r²",
+            "|relative error| of dA cosθ / r²",
+        ),
         "pbrt-v4 fallback: area points, pdf 1/Ω" => lang.tr(
             "pbrt-v4: точки на площади, pdf 1/Ω",
             "pbrt-v4 fallback: area points, pdf 1/Ω",

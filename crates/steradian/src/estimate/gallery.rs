@@ -198,7 +198,8 @@ pub enum Case {
     /// (d) Uniform sky: uniform (θ, φ) with sinθ forgotten against the same with it,
     /// relative RMSE against N.
     Pole,
-    /// (e) A unit square face-on: dA cosθ/r² against the exact solid angle, ω against r.
+    /// (e) A unit square face-on: dA cosθ/r² against the exact solid angle, ω (sr) and
+    /// the approximation's |relative error| against r.
     SmallPatch,
     /// (f) The on-axis disk far away: the textbook 2π(1 − d/√(d²+R²)) in f32 and f64
     /// against the stable form in f32, relative error against d/R.
@@ -552,7 +553,11 @@ impl CaseJob {
                     Box::new(move |r| patch::square_patch(1.0, r, 0.0).map(|p| pick(&p)))
                 };
                 (
-                    vec![s("dA cosθ / r²", true), s("exact ω", false)],
+                    vec![
+                        s("dA cosθ / r²", true),
+                        s("exact ω", false),
+                        s("|relative error| of dA cosθ / r²", true),
+                    ],
                     vec![
                         Part::Points {
                             series: 0,
@@ -563,10 +568,17 @@ impl CaseJob {
                         },
                         Part::Points {
                             series: 1,
-                            xs,
+                            xs: xs.clone(),
                             next: 0,
                             cost: unit(),
                             f: pf(|p| p.exact),
+                        },
+                        Part::Points {
+                            series: 2,
+                            xs,
+                            next: 0,
+                            cost: unit(),
+                            f: pf(|p| p.rel_error.abs()),
                         },
                     ],
                     patch::square_patch(1.0, 1.0, 0.0)?.exact,
