@@ -187,6 +187,14 @@ fn every_case_gives_finite_curves_and_the_failure_shows() {
             }
             Case::SmallRectangleFallback => {
                 assert!((0.58..0.70).contains(&bad), "fallback {bad}");
+                for p in &job.series()[0].points {
+                    let direct = fallback_rel_rmse(p[0] as u64).expect("valid");
+                    assert_eq!(
+                        p[1].to_bits(),
+                        direct.to_bits(),
+                        "run by run = all runs at once"
+                    );
+                }
                 assert!(good < 0.05, "solid angle {good}");
             }
             Case::MidpointEdge => {

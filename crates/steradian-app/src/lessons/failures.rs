@@ -15,8 +15,9 @@ use crate::format::{self, readout};
 use crate::i18n::Lang;
 
 /// Work per frame: samples (or quadrature nodes, or curve points) of the selected case.
-/// In samples, not time, so that every run draws the same frames.
-pub const BUDGET_PER_FRAME: u64 = 8192;
+/// In samples, not time, so that every run draws the same frames. About 1.5 ms in a
+/// release build; a debug build, whose core is unoptimised, takes a quarter of it.
+pub const BUDGET_PER_FRAME: u64 = if cfg!(debug_assertions) { 2048 } else { 8192 };
 
 /// The gallery's state: the selected case (saved) and its running job (not saved).
 #[derive(Serialize, Deserialize)]

@@ -275,6 +275,14 @@ enum Part {
         cost: Box<dyn Fn(f64) -> u64 + Send + Sync>,
         f: PointFn,
     },
+    /// Case (g)'s fallback curve, one run of one N per piece.
+    Fallback {
+        series: usize,
+        levels: Vec<u64>,
+        level: usize,
+        run: u32,
+        sq: f64,
+    },
 }
 
 /// A case's curves, computed a bounded amount per [`CaseJob::step`] (a frame's slice on
@@ -382,36 +390,43 @@ pub fn f32_disk_errors(d: f64) -> Result<[f64; 3]> {
     ])
 }
 
-/// Runs per N of case (g)'s fallback curve: fewer than [`GALLERY_RUNS`] so that its
-/// largest point (4096 samples a run) stays a few milliseconds of one frame; the bias it
-/// shows is far above the noise.
-pub const FALLBACK_RUNS: u32 = 4;
-
-/// Case (g): the relative RMSE over [`FALLBACK_RUNS`] seeds of pbrt-v4's small-rectangle
-/// fallback ([`area_points_with_solid_angle_pdf`]) with `n` samples on the thin strip of
-/// [`case_scene`]`(SmallRectangleFallback)`; it tends to the bias, ≈ 0.64.
+/// Case (g): one run of pbrt-v4's small-rectangle fallback
+/// ([`area_points_with_solid_angle_pdf`]) with `n` samples of seed
+/// [`GALLERY_SEED`] + `run` on the thin strip of [`case_scene`]`(SmallRectangleFallback)`:
+/// (estimate − exact, exact), W m⁻².
 ///
 /// # Errors
 /// The errors of [`area_points_with_solid_angle_pdf`].
-pub fn fallback_rel_rmse(n: u64) -> Result<f64> {
+pub fn fallback_run_error(n: u64, run: u32) -> Result<(f64, f64)> {
     let scene = case_scene(Case::SmallRectangleFallback)?;
     let Some(Shape::Rectangle(rect)) = scene.emitters().first().map(Emitter::shape) else {
         return Err(Error::not_applicable("case", "no rectangle"));
     };
     let exact = scene.evaluate()?.irradiance;
+    let w = area_points_with_solid_angle_pdf(
+        scene.receiver(),
+        rect,
+        1.0,
+        n,
+        GALLERY_SEED.wrapping_add(u64::from(run)),
+    )?;
+    Ok((w.mean() - exact, exact))
+}
+
+/// Case (g): the relative RMSE over [`GALLERY_RUNS`] runs ([`fallback_run_error`]) of
+/// pbrt-v4's small-rectangle fallback with `n` samples; it tends to the bias, ≈ 0.64.
+///
+/// # Errors
+/// The errors of [`area_points_with_solid_angle_pdf`].
+pub fn fallback_rel_rmse(n: u64) -> Result<f64> {
     let mut sq = 0.0;
-    for run in 0..FALLBACK_RUNS {
-        let w = area_points_with_solid_angle_pdf(
-            scene.receiver(),
-            rect,
-            1.0,
-            n,
-            GALLERY_SEED.wrapping_add(u64::from(run)),
-        )?;
-        let e = w.mean() - exact;
+    let mut exact = 0.0;
+    for run in 0..GALLERY_RUNS {
+        let (e, x) = fallback_run_error(n, run)?;
         sq += e * e;
+        exact = x;
     }
-    Ok((sq / f64::from(FALLBACK_RUNS)).sqrt() / exact)
+    Ok((sq / f64::from(GALLERY_RUNS)).sqrt() / exact)
 }
 
 /// Case (d), the picture: `n` directions of uniform (θ, φ) sampling
@@ -606,7 +621,7 @@ impl CaseJob {
                 )
             }
             Case::SmallRectangleFallback => {
-                let xs: Vec<f64> = (4..=12).map(|k| f64::from(1u32 << k)).collect();
+                let xs: Vec<u64> = (4..=12).map(|k| 1u64 << k).collect();
                 let j1 = study(EstimatorKind::SolidAngle, PointSet::Random, 1 << 12)?;
                 let reference = j1.reference();
                 (
@@ -615,12 +630,12 @@ impl CaseJob {
                         s(EstimatorKind::SolidAngle.name(), false),
                     ],
                     vec![
-                        Part::Points {
+                        Part::Fallback {
                             series: 0,
-                            xs,
-                            next: 0,
-                            cost: Box::new(|n| n as u64 * u64::from(FALLBACK_RUNS)),
-                            f: Box::new(|n| fallback_rel_rmse(n as u64)),
+                            levels: xs,
+                            level: 0,
+                            run: 0,
+                            sq: 0.0,
                         },
                         Part::Converge { series: 1, job: j1 },
                     ],
@@ -696,6 +711,12 @@ impl CaseJob {
             let f = match p {
                 Part::Converge { job, .. } => job.progress(),
                 Part::Points { xs, next, .. } => *next as f64 / xs.len().max(1) as f64,
+                Part::Fallback {
+                    levels, level, run, ..
+                } => {
+                    let r = f64::from(GALLERY_RUNS);
+                    (*level as f64 * r + f64::from(*run)) / (levels.len().max(1) as f64 * r)
+                }
             };
             total += 1.0;
             done += if k < self.current { 1.0 } else { f };
@@ -738,6 +759,29 @@ impl CaseJob {
                     *next += 1;
                     if *next == xs.len() {
                         self.current += 1;
+                    }
+                }
+                Part::Fallback {
+                    series,
+                    levels,
+                    level,
+                    run,
+                    sq,
+                } => {
+                    let n = levels[*level];
+                    let (e, exact) = fallback_run_error(n, *run)?;
+                    *sq += e * e;
+                    *run += 1;
+                    left = left.saturating_sub(n);
+                    if *run == GALLERY_RUNS {
+                        let y = (*sq / f64::from(GALLERY_RUNS)).sqrt() / exact;
+                        self.series[*series].points.push([n as f64, y]);
+                        *sq = 0.0;
+                        *run = 0;
+                        *level += 1;
+                        if *level == levels.len() {
+                            self.current += 1;
+                        }
                     }
                 }
             }
