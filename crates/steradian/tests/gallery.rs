@@ -84,6 +84,16 @@ fn convergence_rows_fall_like_one_over_n_and_the_naive_error_stays() {
             "cells = 2 n_θ²"
         );
     }
+    for r in &rows {
+        let mid = theta_phi_midpoint_closed_form(r.n_theta, 1.0).expect("valid");
+        let naive = theta_phi_naive_closed_form(r.n_theta, 1.0).expect("valid");
+        assert!(
+            close(r.midpoint_sum, mid, 1e-12),
+            "midpoint sum {}",
+            r.n_theta
+        );
+        assert!(close(r.naive_sum, naive, 1e-12), "naive sum {}", r.n_theta);
+    }
     let last = rows.last().expect("rows");
     assert!(
         close(last.naive, PI, 1e-4),

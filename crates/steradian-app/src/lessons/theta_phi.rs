@@ -38,6 +38,7 @@ pub struct ThetaPhi {
 #[derive(Debug, Clone)]
 struct Cache {
     key: (usize, usize, u64),
+    l0: f64,
     grid: steradian::Result<ThetaPhiGrid>,
     naive: steradian::Result<ThetaPhiGrid>,
     levels: steradian::Result<Vec<ThetaPhiLevel>>,
@@ -137,6 +138,7 @@ impl ThetaPhi {
         }
         self.cache.get_or_insert_with(|| Cache {
             key,
+            l0,
             grid: gallery::theta_phi_cells(nt, np, l0, true),
             naive: gallery::theta_phi_cells(nt, np, l0, false),
             levels: gallery::theta_phi_convergence(l0, PLOT_MAX_N_THETA),
@@ -285,13 +287,6 @@ impl ThetaPhi {
         let Ok(levels) = &cache.levels else {
             return;
         };
-        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
-            levels
-                .iter()
-                .filter(|l| f(l) > 0.0)
-                .map(|l| [(l.cells as f64).log10(), f(l).log10()])
-                .collect()
-        };
         let here = cache
             .grid
             .as_ref()
@@ -303,7 +298,84 @@ impl ThetaPhi {
                     g.error.abs().log10(),
                 ]
             });
+        let w = ui.available_width();
+        let h = ui.available_height();
+        ui.horizontal(|ui| {
+            ui.allocate_ui(egui::vec2(0.55 * w - 4.0, h), |ui| {
+                Self::error_plot(ui, levels, here, cx);
+            });
+            ui.allocate_ui(egui::vec2(0.45 * w - 4.0, h), |ui| {
+                Self::sum_plot(ui, cache, levels, cx);
+            });
+        });
+    }
+
+    /// The sums themselves against the number of cells, with π L₀ and the limit 2π L₀ of
+    /// the sum without sinθ (both from the core).
+    fn sum_plot(ui: &mut egui::Ui, cache: &Cache, levels: &[ThetaPhiLevel], cx: Cx) {
+        let Ok(g) = &cache.grid else {
+            return;
+        };
+        let l0 = cache.l0;
+        let limit = gallery::theta_phi_naive_limit(l0);
+        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
+            levels
+                .iter()
+                .map(|l| [(l.cells as f64).log10(), f(l)])
+                .collect()
+        };
+        let x_end = levels.last().map_or(1.0, |l| (l.cells as f64).log10());
+        Plot::new("theta_phi_sums")
+            .custom_x_axes(vec![
+                egui_plot::AxisHints::new_x().label_spacing(30.0..=40.0),
+            ])
+            .legend(Legend::default())
+            .x_axis_label(cx.lang.tr("число ячеек", "number of cells"))
+            .y_axis_label(cx.lang.tr("Σ, Вт/м²", "Σ, W/m²"))
+            .x_axis_formatter(pow10_label)
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                let hline = |name: &str, y: f64| {
+                    Line::new(
+                        name.to_owned(),
+                        PlotPoints::from(vec![[0.0, y], [x_end, y]]),
+                    )
+                    .color(Color32::GRAY)
+                    .style(egui_plot::LineStyle::dashed_loose())
+                };
+                plot.line(hline("π L0", g.exact));
+                if cx.step >= 3 {
+                    plot.line(hline("2π L0", limit));
+                    plot.line(
+                        Line::new(
+                            cx.lang.tr("Σ без sinθ", "Σ without sinθ"),
+                            PlotPoints::from(pts(|l| l.naive_sum)),
+                        )
+                        .color(Color32::from_rgb(255, 110, 60)),
+                    );
+                }
+                plot.line(
+                    Line::new(
+                        cx.lang.tr("Σ с sinθ", "Σ with sinθ"),
+                        PlotPoints::from(pts(|l| l.midpoint_sum)),
+                    )
+                    .color(Color32::from_rgb(90, 180, 255)),
+                );
+            });
+    }
+
+    fn error_plot(ui: &mut egui::Ui, levels: &[ThetaPhiLevel], here: Option<[f64; 2]>, cx: Cx) {
+        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
+            levels
+                .iter()
+                .filter(|l| f(l) > 0.0)
+                .map(|l| [(l.cells as f64).log10(), f(l).log10()])
+                .collect()
+        };
         Plot::new("theta_phi_error")
+            .custom_x_axes(vec![
+                egui_plot::AxisHints::new_x().label_spacing(30.0..=40.0),
+            ])
             .legend(Legend::default())
             .x_axis_label(cx.lang.tr("число ячеек", "number of cells"))
             .y_axis_label(cx.lang.tr("|ошибка|, Вт/м²", "|error|, W/m²"))

@@ -145,6 +145,10 @@ pub struct ThetaPhiLevel {
     pub n_theta: usize,
     /// Cells in all, n_θ · n_φ.
     pub cells: usize,
+    /// The midpoint sum with sinθ (W m⁻²); tends to π L₀.
+    pub midpoint_sum: f64,
+    /// The sum without sinθ (W m⁻²); tends to 2π L₀.
+    pub naive_sum: f64,
     /// |midpoint sum with sinθ − π L₀| (W m⁻²).
     pub midpoint: f64,
     /// |sum without sinθ − π L₀| (W m⁻²); tends to π L₀.
@@ -170,6 +174,8 @@ pub fn theta_phi_convergence(l0: f64, max_n_theta: usize) -> Result<Vec<ThetaPhi
         out.push(ThetaPhiLevel {
             n_theta: n,
             cells: 2 * n * n,
+            midpoint_sum: mid,
+            naive_sum: naive,
             midpoint: (mid - exact).abs(),
             naive: (naive - exact).abs(),
             gauss: (gauss - exact).abs(),
