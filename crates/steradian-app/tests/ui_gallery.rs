@@ -267,3 +267,34 @@ fn both_lessons_render_in_english() {
         assert_label(&h, failures::case_why(case, Lang::En));
     }
 }
+
+#[test]
+fn a_heavy_case_is_spread_over_frames_with_progress() {
+    let Some(mut h) = harness("heavy_case_over_frames", "failures") else {
+        return;
+    };
+    h.get_by_role_and_label(
+        Role::Button,
+        failures::case_title(Case::CloseLight, Lang::Ru),
+    )
+    .click();
+    h.step();
+    h.step();
+    let l = h
+        .state_mut()
+        .lesson_as::<lessons::Failures>()
+        .expect("the gallery");
+    let job = l.job().expect("started").as_ref().expect("no error");
+    let p = job.progress();
+    assert!(
+        p > 0.0 && p < 0.5,
+        "two frames do a bounded slice of the work, not all of it: {p}"
+    );
+    assert!(!l.is_done(), "the close light needs more frames");
+    assert!(
+        h.query_all_by_role(Role::ProgressIndicator)
+            .next()
+            .is_some(),
+        "a progress bar is shown while the curves are computed"
+    );
+}
