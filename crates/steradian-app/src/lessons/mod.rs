@@ -10,6 +10,7 @@ use steradian::scene::Scene;
 
 use crate::i18n::Lang;
 
+pub mod failures;
 mod footprint;
 mod irradiance;
 mod plane_angle;
@@ -17,7 +18,9 @@ mod rectangle_light;
 mod small_patch;
 mod solid_angle;
 mod spherical_patch;
+mod theta_phi;
 
+pub use failures::Failures;
 pub use footprint::Footprint;
 pub use irradiance::Irradiance;
 pub use plane_angle::PlaneAngle;
@@ -25,6 +28,7 @@ pub use rectangle_light::RectangleLight;
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
 pub use spherical_patch::SphericalPatch;
+pub use theta_phi::ThetaPhi;
 
 /// What a lesson gets from the app each frame.
 #[derive(Debug, Clone, Copy)]
@@ -91,7 +95,9 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<Footprint>::default(),
         Box::<SphericalPatch>::default(),
         Box::<Irradiance>::default(),
+        Box::<ThetaPhi>::default(),
         Box::<RectangleLight>::default(),
+        Box::<Failures>::default(),
     ]
 }
 
