@@ -6,7 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-target/ci}
 mkdir -p "$out"
-cargo build -q --locked -p steradian-app --bin steradian-app
+# The test profile: its dependencies are already built by `cargo test`.
+cargo build -q --locked --profile test -p steradian-app --bin steradian-app
 display=:$((90 + RANDOM % 9))
 Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
 xvfb=$!

@@ -2,11 +2,13 @@
 // browser) driven by playwright-core, SwiftShader for WebGL2. Serves web/ on
 // 127.0.0.1, opens a lesson by its hash link, asserts that the canvas drew real
 // (non-blank) pixels, follows a hash link to another lesson and asserts the view
-// changed. Screenshots are kept under target/web-test/.
+// changed. Screenshots are kept under target/web-test/. A second test runs convergence
+// studies inside the page's wasm module and compares every number, bit for bit, with the
+// native CLI (`steradian converge --json --no-timing`) for the same inputs and seed.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, execSync } from "node:child_process";
-import { mkdirSync, existsSync } from "node:fs";
+import { mkdirSync, existsSync, readFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { inflateSync } from "node:zlib";
@@ -159,6 +161,79 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== second.pixels[i]) changed++;
     assert.ok(changed > first.pixels.length * 0.01,
       `the view did not change: ${changed} of ${first.pixels.length} bytes differ`);
+  } finally {
+    await browser.close();
+    server.kill();
+  }
+});
+
+function cliPath() {
+  for (const p of ["target/debug/steradian", "target/release/steradian"]) {
+    const full = path.join(root, p);
+    if (existsSync(full)) return full;
+  }
+  throw new Error("the native CLI is not built: run cargo build -p steradian-cli first");
+}
+
+/** Studies run both natively and in the browser: (scene, estimator, point set, N, runs, seed). */
+const DETERMINISM_CASES = [
+  ["rectangle_light.toml", "cosine-hemisphere", "random", 4096, 4, 1],
+  ["rectangle_light.toml", "solid-angle", "sobol", 4096, 4, 2],
+  ["rectangle_light.toml", "area", "jittered", 4096, 4, 3],
+  ["rectangle_light.toml", "projected-solid-angle", "random", 1024, 2, 4],
+  ["sphere_light.toml", "solid-angle", "random", 2048, 3, 5],
+  ["disk_light.toml", "mis", "sobol", 2048, 3, 6],
+  ["uniform_sky.toml", "theta-phi", "jittered", 2048, 3, 7],
+  ["mixed.toml", "uniform-hemisphere", "random", 2048, 3, 8],
+  ["small_triangle.toml", "spherical-triangle-arvo", "sobol", 2048, 3, 9],
+  ["rectangle_light.toml", "quadrature-gauss", "grid", 4096, 1, 1],
+];
+
+test("wasm and native give bit-identical convergence studies", { timeout: 180_000 }, async () => {
+  const cli = cliPath();
+  const port = 8000 + Math.floor(Math.random() * 900);
+  const server = await serve(port);
+  const browser = await chromium.launch({
+    executablePath: chromiumPath(),
+    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
+      "--enable-unsafe-swiftshader", "--no-first-run"],
+  });
+  try {
+    const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+    await page.goto(`http://127.0.0.1:${port}/index.html`);
+    await page.waitForFunction(() => window.steradian && window.steradian.converge_json,
+      null, { timeout: 60_000 });
+    let compared = 0;
+    const mismatches = [];
+    for (const [file, estimator, points, samples, runs, seed] of DETERMINISM_CASES) {
+      const scenePath = path.join(root, "assets", "scenes", file);
+      const native = JSON.parse(execSync(
+        `"${cli}" converge "${scenePath}" --estimator ${estimator} ` +
+        (points === "grid" ? "" : `--points ${points} `) +
+        `--samples ${samples} --runs ${runs} --seed ${seed} --json --no-timing`,
+        { encoding: "utf8" }));
+      const text = readFileSync(scenePath, "utf8");
+      const web = JSON.parse(await page.evaluate(
+        (a) => window.steradian.converge_json(...a),
+        [text, estimator, points === "grid" ? "random" : points, samples, runs, seed]));
+      const what = `${file} ${estimator} ${points} N=${samples} runs=${runs} seed=${seed}`;
+      assert.equal(web.estimator, native.estimator, what);
+      assert.equal(web.points, native.points, what);
+      const check = (where, a, b) => {
+        compared++;
+        if (!Object.is(a, b)) mismatches.push(`${what}: ${where} = ${a} (wasm) vs ${b} (native)`);
+      };
+      check("reference", web.reference, native.reference);
+      check("slope", web.slope, native.slope);
+      assert.equal(web.rows.length, native.rows.length, `${what}: rows`);
+      for (let i = 0; i < native.rows.length; i++) {
+        for (const key of ["samples", "mean", "std_error", "rmse", "rel_rmse", "nonfinite"]) {
+          check(`rows[${i}].${key}`, web.rows[i][key], native.rows[i][key]);
+        }
+      }
+    }
+    assert.deepEqual(mismatches, [], `${mismatches.length} of ${compared} numbers differ`);
+    console.log(`wasm = native, bit for bit: ${compared} numbers in ${DETERMINISM_CASES.length} studies`);
   } finally {
     await browser.close();
     server.kill();

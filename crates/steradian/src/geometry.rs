@@ -4,6 +4,7 @@
 //! (`vertices`, `normal`, `radius`, …) when it is not a proper shape; the fields are
 //! private so that a value of these types is always valid, and the functions of
 //! [`crate::solid_angle`] and [`crate::radiometry`] can rely on it.
+use crate::math::Portable as _;
 
 use crate::error::{Error, Result, finite, finite_vec};
 use crate::math::scale_of;
@@ -283,7 +284,7 @@ impl Polygon {
                     format!("not convex (turns the other way at vertex {})", (i + 1) % n),
                 ));
             }
-            turning += s.atan2(e0.dot(e1));
+            turning += s.atan2_p(e0.dot(e1));
         }
         if (turning - std::f64::consts::TAU).abs() > 1e-6 {
             return Err(Error::invalid("vertices", "self-intersecting"));
@@ -552,7 +553,7 @@ mod tests {
         let star: Vec<DVec3> = (0..5)
             .map(|k| {
                 let a = f64::from(k) * 4.0 * std::f64::consts::PI / 5.0;
-                DVec3::new(a.cos(), a.sin(), 0.0)
+                DVec3::new(a.cos_p(), a.sin_p(), 0.0)
             })
             .collect();
         let e = Polygon::new(star).unwrap_err();

@@ -15,7 +15,8 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// The floating-point types the naive formulas run in: `f32` and `f64`.
 pub trait Real:
-    Copy
+    crate::math::Portable
+    + Copy
     + Debug
     + PartialOrd
     + Add<Output = Self>
@@ -125,7 +126,7 @@ pub fn triangle_girard<T: Real>(p: [T; 3], v: [[T; 3]; 3]) -> T {
     let angle = |a: [T; 3], b: [T; 3], c: [T; 3]| {
         let ab = cross(a, b);
         let ac = cross(a, c);
-        (dot(ab, ac) / (dot(ab, ab).sqrt() * dot(ac, ac).sqrt())).acos()
+        (dot(ab, ac) / (dot(ab, ab).sqrt() * dot(ac, ac).sqrt())).acos_p()
     };
     angle(u[0], u[1], u[2]) + angle(u[1], u[2], u[0]) + angle(u[2], u[0], u[1]) - T::PI
 }
@@ -149,7 +150,7 @@ pub fn triangle_vos_atan<T: Real>(p: [T; 3], v: [[T; 3]; 3]) -> T {
     let [a, b, c] = v.map(|x| normalize(sub(x, p)));
     let num = dot(a, cross(b, c));
     let den = T::ONE + dot(a, b) + dot(a, c) + dot(b, c);
-    two::<T>() * (num / den).atan()
+    two::<T>() * (num / den).atan_p()
 }
 
 /// The on-axis disk: Ω = 2π(1 − d/√(d² + R²)) for a disk of radius `r` seen from a
@@ -215,7 +216,7 @@ pub fn polygon_irradiance_lambert<T: Real>(
     for i in 0..k {
         let a = sub(vertices[i], p);
         let b = sub(vertices[(i + 1) % k], p);
-        let gamma = dot(normalize(a), normalize(b)).acos();
+        let gamma = dot(normalize(a), normalize(b)).acos_p();
         sum = sum + gamma * dot(n, normalize(cross(a, b)));
     }
     radiance / two::<T>() * sum.abs()

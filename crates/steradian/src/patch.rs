@@ -8,6 +8,7 @@
 //! * The spherical patch θ ∈ [θ₀, θ₀+dθ], φ ∈ [φ₀, φ₀+dφ] on the unit sphere has the
 //!   exact area dφ (cos θ₀ − cos(θ₀+dθ)) and the approximate area sinθ₀ dθ dφ of a
 //!   rectangle of height h = dθ and width w = sinθ₀ dφ.
+use crate::math::Portable as _;
 
 use crate::error::{Error, Result, finite};
 use crate::geometry::{Disk, Rectangle};
@@ -96,10 +97,10 @@ pub fn spherical_patch(theta0: f64, dtheta: f64, phi0: f64, dphi: f64) -> Result
     }
     let half = 0.5 * dtheta; // exact (no underflow for dθ above 2^-1021 · 2)
     let (mid_hi, mid_lo) = two_sum(theta0, half);
-    let sin_mid = mid_hi.sin() + mid_lo * mid_hi.cos();
-    let exact = 2.0 * dphi * sin_mid * half.sin();
-    let w = theta0.sin() * dphi;
-    let approx = theta0.sin() * dtheta * dphi;
+    let sin_mid = mid_hi.sin_p() + mid_lo * mid_hi.cos_p();
+    let exact = 2.0 * dphi * sin_mid * half.sin_p();
+    let w = theta0.sin_p() * dphi;
+    let approx = theta0.sin_p() * dtheta * dphi;
     let rel_error = (approx - exact) / exact;
     if !(exact > 0.0 && rel_error.is_finite()) {
         return Err(Error::invalid(
@@ -192,7 +193,7 @@ fn small_patch(exact: f64, approx: f64) -> Result<SmallPatch> {
 /// The unit normal tilted by `tilt` from the line of sight +Z (about the X axis), and the
 /// in-plane direction perpendicular to X.
 fn tilted_frame(tilt: f64) -> (DVec3, DVec3) {
-    let (s, c) = tilt.sin_cos();
+    let (s, c) = tilt.sin_cos_p();
     (DVec3::new(0.0, -s, c), DVec3::new(0.0, c, s))
 }
 
@@ -222,7 +223,7 @@ pub fn square_patch(side: f64, distance: f64, tilt: f64) -> Result<SmallPatch> {
     let center = DVec3::new(0.0, 0.0, distance);
     let rect = Rectangle::new(center - 0.5 * e1 - 0.5 * e2, [e1, e2])?;
     let exact = solid_angle::rectangle(DVec3::ZERO, &rect)?;
-    let approx = small_patch_approx(side * side, tilt.cos(), distance)?;
+    let approx = small_patch_approx(side * side, tilt.cos_p(), distance)?;
     small_patch(exact, approx)
 }
 
@@ -250,7 +251,7 @@ pub fn disk_patch(radius: f64, distance: f64, tilt: f64) -> Result<SmallPatch> {
     let (normal, _) = tilted_frame(tilt);
     let disk = Disk::new(DVec3::new(0.0, 0.0, distance), normal, radius)?;
     let exact = solid_angle::disk(DVec3::ZERO, &disk)?;
-    let approx = small_patch_approx(disk.area(), tilt.cos(), distance)?;
+    let approx = small_patch_approx(disk.area(), tilt.cos_p(), distance)?;
     small_patch(exact, approx)
 }
 
@@ -323,7 +324,7 @@ mod tests {
         for k in 0..panels {
             let c = theta0 + (2.0 * f64::from(k) + 1.0) * hw;
             for (x, w) in nodes.iter().zip(weights) {
-                sum += w * hw * (c + x * hw).sin();
+                sum += w * hw * (c + x * hw).sin_p();
             }
         }
         sum * dphi
@@ -346,7 +347,10 @@ mod tests {
                 p.exact
             );
             assert_eq!(p.h, dt, "h = dtheta");
-            assert!((p.w - t0.sin() * dp).abs() <= 1e-16, "w = sin(theta0) dphi");
+            assert!(
+                (p.w - t0.sin_p() * dp).abs() <= 1e-16,
+                "w = sin(theta0) dphi"
+            );
             assert!(
                 (p.rel_error - (p.approx - p.exact) / p.exact).abs() < 1e-15,
                 "rel_error"
@@ -368,14 +372,14 @@ mod tests {
         // cos(fl(π) − x) − cos(fl(π)) ... use series: (cos a − cos b) with a, b near π:
         // = 2 sin((a+b)/2) sin((b−a)/2), sin((a+b)/2) = sin(π − δ − dt/2) = sin(δ + dt/2).
         let delta = 1.224_646_799_147_353_2e-16;
-        let want = 2.0 * (delta + dt_exact / 2.0).sin() * (dt_exact / 2.0).sin();
+        let want = 2.0 * (delta + dt_exact / 2.0).sin_p() * (dt_exact / 2.0).sin_p();
         assert!(
             (p.exact - want).abs() <= 1e-14 * want,
             "{} vs {want}",
             p.exact
         );
         // The naive cos difference loses ~4 digits here.
-        let naive = t0.cos() - (t0 + dt_exact).cos();
+        let naive = t0.cos_p() - (t0 + dt_exact).cos_p();
         assert!((naive - want).abs() > 1e-8 * want, "naive is worse");
     }
 
@@ -427,7 +431,7 @@ mod tests {
         // On-axis square: exact 4 asin(s² / (s² + 4d²)).
         for &x in &[1.0, 0.5, 0.2, 0.05] {
             let p = square_patch(x, 1.0, 0.0).unwrap();
-            let exact = 4.0 * (x * x / (x * x + 4.0)).asin();
+            let exact = 4.0 * (x * x / (x * x + 4.0)).asin_p();
             assert!(
                 (p.exact - exact).abs() <= 1e-14 * exact,
                 "exact at s/d = {x}"
@@ -467,7 +471,7 @@ mod tests {
                 let r = a + hw + x * hw;
                 for j in 0..nphi {
                     let phi = TAU * f64::from(j) / f64::from(nphi);
-                    let q = c + r * (phi.cos() * ex + phi.sin() * along);
+                    let q = c + r * (phi.cos_p() * ex + phi.sin_p() * along);
                     omega +=
                         w * hw * r * (TAU / f64::from(nphi)) * q.dot(n).abs() / q.length().powi(3);
                 }
@@ -479,7 +483,7 @@ mod tests {
             "{} vs {omega}",
             p.exact
         );
-        let approx = PI * radius * radius * tilt.cos() / (d * d);
+        let approx = PI * radius * radius * tilt.cos_p() / (d * d);
         assert!((p.approx - approx).abs() < 1e-15, "approx");
     }
 }

@@ -7,6 +7,7 @@
 //! * the **winding** sum: Σ Δᵢ with Δᵢ = atan2((qᵢ−P)×(qᵢ₊₁−P), (qᵢ−P)·(qᵢ₊₁−P)) the signed
 //!   angle of segment i (counter-clockwise positive); a closed curve around P gives ±2π,
 //!   one that does not enclose P gives 0.
+use crate::math::Portable as _;
 
 use crate::error::{Error, Result, finite};
 use glam::DVec2;
@@ -54,7 +55,7 @@ pub fn segment_angle(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     let u = a - p;
     let v = b - p;
     // (a−P)×(b−P) = (a−P)×(b−a): the edge is taken from the vertices themselves.
-    u.perp_dot(b - a).atan2(u.dot(v))
+    u.perp_dot(b - a).atan2_p(u.dot(v))
 }
 
 /// The angle a polyline `points` (at least 2 points; repeat the first point at the end
@@ -120,12 +121,12 @@ pub fn polyline(p: DVec2, points: &[DVec2]) -> Result<Subtended> {
         winding += d;
         if d != 0.0 {
             let from = if d > 0.0 { u } else { v };
-            intervals.push((r0.perp_dot(from).atan2(r0.dot(from)), d.abs()));
+            intervals.push((r0.perp_dot(from).atan2_p(r0.dot(from)), d.abs()));
         }
     }
     let arcs: Vec<(f64, f64)> = merge_arcs(intervals)
         .into_iter()
-        .map(|(s, l)| ((s + r0.y.atan2(r0.x)).rem_euclid(TAU), l))
+        .map(|(s, l)| ((s + r0.y.atan2_p(r0.x)).rem_euclid(TAU), l))
         .collect();
     let covered = arcs.iter().map(|a| a.1).sum::<f64>().min(TAU);
     Ok(Subtended {
@@ -202,7 +203,7 @@ mod tests {
             .iter()
             .map(|q| {
                 let d = *q - p;
-                (-d.y).atan2(-d.x) // angle from the direction −x
+                (-d.y).atan2_p(-d.x) // angle from the direction −x
             })
             .collect();
         let spread = angles.iter().copied().fold(f64::MIN, f64::max)
@@ -229,7 +230,7 @@ mod tests {
             "covered {}",
             s.covered
         );
-        let back = (2.0_f64).atan2(0.0) - 1.0_f64.atan2(1.0);
+        let back = (2.0_f64).atan2_p(0.0) - 1.0_f64.atan2_p(1.0);
         assert!(
             (s.winding - (-FRAC_PI_2 + back)).abs() < 1e-15,
             "winding {}",
@@ -277,7 +278,7 @@ mod tests {
         // Segment of half-length h at distance d on its bisector: 2·atan(h/d).
         let (h, d) = (1e-6, 1e3);
         let s = polyline(DVec2::ZERO, &[DVec2::new(d, -h), DVec2::new(d, h)]).unwrap();
-        let exact = 2.0 * (h / d).atan();
+        let exact = 2.0 * (h / d).atan_p();
         assert!(
             (s.covered - exact).abs() <= 1e-15 * exact,
             "covered {}",

@@ -1,5 +1,6 @@
 //! Analytic irradiance E(p, n) = ∫Ω L cosθᵢ dω at a one-sided receiver, in W m⁻², from
 //! uniform Lambertian emitters (radiance L in W m⁻² sr⁻¹) and skies.
+use crate::math::Portable as _;
 
 use crate::error::{Error, Result};
 use crate::geometry::{Disk, Receiver, Shape, Sphere};
@@ -153,7 +154,7 @@ pub fn sky_radiance(sky: &Sky, cos_theta: f64) -> f64 {
         SkyModel::CosTheta => sky.radiance() * c,
         SkyModel::Cap { half_angle } => {
             // θ < α ⟺ cosθ > cosα for θ, α in [0, π].
-            if c > half_angle.cos() {
+            if c > half_angle.cos_p() {
                 sky.radiance()
             } else {
                 0.0
@@ -188,7 +189,7 @@ pub fn sky_irradiance(sky: &Sky) -> f64 {
             if half_angle >= FRAC_PI_2 {
                 PI * l0
             } else {
-                let s = half_angle.sin();
+                let s = half_angle.sin_p();
                 PI * l0 * s * s
             }
         }
@@ -202,7 +203,7 @@ fn exact_rescale(s: f64) -> f64 {
     if (1e-100..=1e100).contains(&s) {
         1.0
     } else {
-        let e = s.log2().round().clamp(-1000.0, 1000.0) as i32;
+        let e = s.log2_p().round().clamp(-1000.0, 1000.0) as i32;
         // 2^(-e) in two halves, each a normal number.
         let half = -e / 2;
         2.0_f64.powi(half) * 2.0_f64.powi(-e - half)
@@ -215,11 +216,11 @@ fn exact_rescale(s: f64) -> f64 {
 fn angle_from(y: f64, x: f64) -> f64 {
     use std::f64::consts::{FRAC_PI_2, PI};
     if x >= y {
-        (y / x).atan()
+        (y / x).atan_p()
     } else if x > -y {
-        FRAC_PI_2 - (x / y).atan()
+        FRAC_PI_2 - (x / y).atan_p()
     } else {
-        PI + (y / x).atan()
+        PI + (y / x).atan_p()
     }
 }
 
@@ -437,7 +438,7 @@ fn atan_ratio(y: f64) -> f64 {
     if y.abs() < 1e-8 {
         1.0 - y * y / 3.0
     } else {
-        y.atan() / y
+        y.atan_p() / y
     }
 }
 
@@ -455,7 +456,7 @@ fn atan_minus_identity(y: f64) -> f64 {
         }
         sum
     } else {
-        y.atan() - y
+        y.atan_p() - y
     }
 }
 
@@ -464,7 +465,7 @@ fn log1p_ratio(x: f64) -> f64 {
     if x.abs() < 1e-8 {
         1.0 - 0.5 * x
     } else {
-        x.ln_1p() / x
+        x.ln_1p_p() / x
     }
 }
 
@@ -495,9 +496,9 @@ fn arc_integral(
     let eta_over_rho = 2.0 / (a_minus * (kappa + 1.0));
     let eta = rho * eta_over_rho;
     // t₁ = φ₀ − δ, t₂ = φ₀ + δ; half angles from the full angle with sin_cos.
-    let phi0 = sin_mid.atan2(cos_mid);
+    let phi0 = sin_mid.atan2_p(cos_mid);
     let y = |t: f64| {
-        let (sh, ch) = (0.5 * t).sin_cos();
+        let (sh, ch) = (0.5 * t).sin_cos_p();
         let x = sh * ch / (ch * ch + kappa * sh * sh);
         x * atan_ratio(eta * x)
     };
@@ -506,7 +507,7 @@ fn arc_integral(
     let i0 = (dt + 2.0 * eta * dy) / s;
     let j = rho * dt / (s * (a + s)) + (2.0 * a / s) * eta_over_rho * dy;
     // cos t₁ = cos φ₀ cos δ + sin φ₀ sin δ; D₁ = (A − ρ) + ρ(1 − cos t₁) = (A−ρ) + 2ρ sin²(t₁/2).
-    let sh1 = (0.5 * t1).sin();
+    let sh1 = (0.5 * t1).sin_p();
     let d1 = a_minus + 2.0 * rho * sh1 * sh1;
     let dc = 2.0 * sin_mid * sin_d;
     let kk = (dc / d1) * log1p_ratio(rho * dc / d1);
@@ -564,7 +565,7 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
     };
     let (n_m, n_u, n_w) = (n.dot(m), n.dot(u), n.dot(w));
     let h_c = n.dot(dv);
-    let tang = n_u.hypot(n_w);
+    let tang = n_u.hypot_p(n_w);
     let k = rr * tang;
     if h_c <= -k {
         return Ok(0.0);
@@ -583,7 +584,7 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
         // Visible arc: cos(t − φ₀) ≥ −h_c/k, φ₀ = atan2(n_w, n_u), half-width δ.
         let (cos_mid, sin_mid) = (n_u / tang, n_w / tang);
         let sin_d_k = crate::math::safe_sqrt((k - h_c) * (k + h_c));
-        let delta = sin_d_k.atan2(-h_c);
+        let delta = sin_d_k.atan2_p(-h_c);
         let (cos_d, sin_d) = (-h_c / k, sin_d_k / k);
         let arc = arc_integral(
             [alpha, beta, gamma],
@@ -605,7 +606,7 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
         let c = v2.cross(e);
         let len = c.length();
         let chord = if len > 0.0 {
-            len.atan2(v2.dot(v1)) * n.dot(c) / len
+            len.atan2_p(v2.dot(v1)) * n.dot(c) / len
         } else {
             0.0
         };
@@ -669,7 +670,7 @@ pub fn sphere_irradiance(r: &Receiver, s: &Sphere, radiance: f64) -> Result<f64>
         // atan2(q, x) − xq/H² = [atan(y) − y] + y/H² with y = q/x (x² = H² − 1): the two
         // O(1/H) terms cancel for a small far sphere, so they are combined analytically.
         let y = q / x;
-        (atan_minus_identity(y) + y * inv_h2 + cos_t * q.atan2(-x * cos_t) * inv_h2) / PI
+        (atan_minus_identity(y) + y * inv_h2 + cos_t * q.atan2_p(-x * cos_t) * inv_h2) / PI
     };
     let e = PI * radiance * f.clamp(0.0, 1.0);
     crate::error::finite_result("sphere", e)
@@ -720,7 +721,7 @@ mod tests {
     #[test]
     fn atan_minus_identity_matches_its_definition() {
         for &y in &[0.299_f64, 0.301, 0.5, -2.0] {
-            let want = y.atan() - y;
+            let want = y.atan_p() - y;
             let got = atan_minus_identity(y);
             assert!((got - want).abs() < 1e-15 * want.abs().max(1e-3), "at {y}");
         }
@@ -740,8 +741,8 @@ mod tests {
         for i in 0..=2000 {
             let t = f64::from(i) * std::f64::consts::PI / 2000.0;
             for r in [1e-300, 1.0, 1e300] {
-                let (y, x) = (r * t.sin(), r * t.cos());
-                let (a, b) = (angle_from(y, x), y.atan2(x));
+                let (y, x) = (r * t.sin_p(), r * t.cos_p());
+                let (a, b) = (angle_from(y, x), y.atan2_p(x));
                 worst = worst.max((a - b).abs() / b.max(f64::MIN_POSITIVE));
             }
         }

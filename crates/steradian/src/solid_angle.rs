@@ -18,6 +18,7 @@
 //! * disks: Paxton's complete-elliptic-integral form (Heuman-Lambda variant) through Carlson's integrals
 //!   near the disk, and its exterior Legendre series far from it;
 //! * spheres: the cap 2π(1 − cos α) written without cancellation.
+use crate::math::Portable as _;
 
 use crate::error::{Error, Result, finite_result, finite_vec};
 use crate::geometry::{Disk, Polygon, Rectangle, Shape, Sphere, Triangle};
@@ -86,7 +87,7 @@ fn vos_piece(p: DVec3, v0: DVec3, v1: DVec3, v2: DVec3) -> Result<f64> {
         // P in the plane, inside the triangle or on its boundary.
         return Err(on_shape());
     }
-    Ok(2.0 * n.atan2(d))
+    Ok(2.0 * n.atan2_p(d))
 }
 
 /// Signed solid angle of a triangle, Van Oosterom–Strackee (1983):
@@ -175,7 +176,7 @@ fn fan_signed(p: DVec3, v: &[DVec3], n: DVec3) -> Result<f64> {
         let mut sum = 0.0;
         for i in 0..k {
             let (num, den) = vos_terms_apex(a, p, v[i], v[(i + 1) % k]);
-            sum += 2.0 * num.abs().atan2(den);
+            sum += 2.0 * num.abs().atan2_p(den);
         }
         // |Ω| ≤ 2π; a larger sum means P is within rounding of an edge, where the
         // denominators of the pieces lose their sign: use the vertex fan instead.
@@ -300,7 +301,7 @@ fn disk_front_elliptic(l: f64, r0: f64, r0_minus_1: f64) -> Result<f64> {
         ellip::elliprf(0.0, kc2, 1.0).map_err(elliptic)?
     };
     let e = 2.0 * ellip::elliprg(0.0, kc2, 1.0).map_err(elliptic)?;
-    let rho = l.hypot(r0_minus_1);
+    let rho = l.hypot_p(r0_minus_1);
     let (s, c) = (l / rho, r0_minus_1.abs() / rho);
     let (c2, s2) = (c * c, s * s);
     let y = c2 + m * s2;

@@ -5,6 +5,7 @@
 //! sample (and the sky by cosine sampling) and add the contributions; quadrature rules
 //! are deterministic product rules in (θ, φ). Every estimator of this module except
 //! `theta-phi-naive` is unbiased (or, for quadrature, consistent).
+use crate::math::Portable as _;
 
 use super::prepared::PreparedScene;
 use super::quadrature;
@@ -627,7 +628,7 @@ pub fn build_quadrature(kind: EstimatorKind, scene: &Scene) -> Result<Work> {
     Ok(Work::Deterministic(Box::new(move |n| {
         let (nt, np) = quadrature::grid_for(n);
         let f = |c: f64, s: f64, phi: f64| {
-            let (sp, cp) = phi.sin_cos();
+            let (sp, cp) = phi.sin_cos_p();
             prepared.radiance(frame.to_world(DVec3::new(s * cp, s * sp, c)))
         };
         let v = if gauss {

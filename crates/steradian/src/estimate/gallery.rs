@@ -4,6 +4,7 @@
 //!
 //! Every curve point is computed here from the core's own functions (solid angles,
 //! irradiance formulas, estimators, convergence studies); the app only draws them.
+use crate::math::Portable as _;
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -89,7 +90,7 @@ pub fn theta_phi_cells(
     let mut cells = Vec::with_capacity(n_theta * n_phi);
     let mut sum = 0.0;
     for i in 0..n_theta {
-        let (s, c) = ((i as f64 + 0.5) * dt).sin_cos();
+        let (s, c) = ((i as f64 + 0.5) * dt).sin_cos_p();
         let v = l0 * c * if jacobian { s } else { 1.0 } * dt * dp;
         for _ in 0..n_phi {
             cells.push(v);
@@ -116,7 +117,7 @@ pub fn theta_phi_cells(
 pub fn theta_phi_midpoint_closed_form(n_theta: usize, l0: f64) -> Result<f64> {
     check_grid(n_theta, 1, l0)?;
     let dt = FRAC_PI_2 / n_theta as f64;
-    Ok(PI * l0 * dt / dt.sin())
+    Ok(PI * l0 * dt / dt.sin_p())
 }
 
 /// The closed form of [`theta_phi_cells`]`(n_θ, ·, L₀, false).sum`: Σᵢ cos((i+½)Δθ)
@@ -128,7 +129,7 @@ pub fn theta_phi_midpoint_closed_form(n_theta: usize, l0: f64) -> Result<f64> {
 pub fn theta_phi_naive_closed_form(n_theta: usize, l0: f64) -> Result<f64> {
     check_grid(n_theta, 1, l0)?;
     let dt = FRAC_PI_2 / n_theta as f64;
-    Ok(PI * l0 * dt / (0.5 * dt).sin())
+    Ok(PI * l0 * dt / (0.5 * dt).sin_p())
 }
 
 /// What the sum without sinθ converges to as the grid refines:
@@ -461,7 +462,7 @@ fn log_xs(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n)
         .map(|k| {
             let t = k as f64 / (n - 1) as f64;
-            10f64.powf(lo + (hi - lo) * t)
+            10f64.powf_p(lo + (hi - lo) * t)
         })
         .collect()
 }

@@ -5,6 +5,7 @@
 //! L(ω) = Σₑ Lₑ·[ω hits e and e emits toward P] + L_sky(ω), times cosθᵢ = n·ω clipped at
 //! 0. Emitters do not occlude each other or the sky: the scene is the sum of its parts,
 //! exactly as the analytic reference [`crate::scene::Scene::evaluate`] sums them.
+use crate::math::Portable as _;
 
 use crate::geometry::{Receiver, Shape};
 use crate::radiometry::{Emitter, Sky, SkyModel};
@@ -192,7 +193,7 @@ impl PreparedScene {
                 SkyModel::Uniform => sky.radiance(),
                 SkyModel::CosTheta => sky.radiance() * cos_theta,
                 SkyModel::Cap { half_angle } => {
-                    if cos_theta > half_angle.cos() {
+                    if cos_theta > half_angle.cos_p() {
                         sky.radiance()
                     } else {
                         0.0

@@ -1,5 +1,6 @@
 //! Product quadrature of E = ∫₀^{2π} ∫₀^{π/2} L(θ, φ) cosθ sinθ dθ dφ over the receiver's
 //! hemisphere: the lecture's (θ, φ) grid, deterministic, with N = n_θ · n_φ nodes.
+use crate::math::Portable as _;
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -22,7 +23,7 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     for i in 0..n.div_ceil(2) {
         // Tricomi: x_i ≈ (1 − (n−1)/(8n³)) cos(π(4i+3)/(4n+2)), descending from +1.
         let mut z = (1.0 - (nf - 1.0) / (8.0 * nf * nf * nf))
-            * (PI * (4.0 * i as f64 + 3.0) / (4.0 * nf + 2.0)).cos();
+            * (PI * (4.0 * i as f64 + 3.0) / (4.0 * nf + 2.0)).cos_p();
         let mut dp = 1.0;
         for _ in 0..100 {
             let (mut p0, mut p1) = (1.0, z);
@@ -79,7 +80,7 @@ pub fn midpoint<F: FnMut(f64, f64, f64) -> f64>(nt: usize, np: usize, mut f: F) 
     let dp = TAU / np as f64;
     let mut sum = 0.0;
     for i in 0..nt {
-        let (s, c) = ((i as f64 + 0.5) * dt).sin_cos();
+        let (s, c) = ((i as f64 + 0.5) * dt).sin_cos_p();
         let mut row = 0.0;
         for j in 0..np {
             row += f(c, s, (j as f64 + 0.5) * dp);
@@ -105,7 +106,7 @@ pub fn gauss<F: FnMut(f64, f64, f64) -> f64>(nt: usize, np: usize, mut f: F) -> 
     let mut sum = 0.0;
     for (xi, wi) in x.iter().zip(&w) {
         let theta = FRAC_PI_2 * 0.5 * (xi + 1.0);
-        let (s, c) = theta.sin_cos();
+        let (s, c) = theta.sin_cos_p();
         let mut row = 0.0;
         for j in 0..np {
             row += f(c, s, (j as f64 + 0.5) * dp);
@@ -143,8 +144,8 @@ mod tests {
             );
         }
         let (x, w) = gauss_legendre(20);
-        let s: f64 = x.iter().zip(&w).map(|(x, w)| w * x.exp()).sum();
-        let exact = 1f64.exp() - (-1f64).exp();
+        let s: f64 = x.iter().zip(&w).map(|(x, w)| w * x.exp_p()).sum();
+        let exact = 1f64.exp_p() - (-1f64).exp_p();
         assert!((s - exact).abs() < 1e-14, "e^x: {s} vs {exact}");
     }
 

@@ -1,5 +1,6 @@
 //! Running statistics: Welford's mean and variance, merged in a fixed order so that a
 //! parallel run gives the same bits as a serial one.
+use crate::math::Portable as _;
 
 /// Welford's online mean and variance of a stream of sample values, with counts of the
 /// samples that had zero pdf (a valid zero contribution) and of non-finite values
@@ -128,7 +129,7 @@ pub fn log_log_slope(points: &[(f64, f64)]) -> Option<f64> {
     let pts: Vec<(f64, f64)> = points
         .iter()
         .filter(|(x, y)| *x > 0.0 && *y > 0.0 && x.is_finite() && y.is_finite())
-        .map(|(x, y)| (x.log10(), y.log10()))
+        .map(|(x, y)| (x.log10_p(), y.log10_p()))
         .collect();
     if pts.len() < 2 {
         return None;
@@ -150,7 +151,7 @@ mod tests {
         // Values 1e6 + small: the reference mean and variance are formed from the small
         // parts, which are exact, so the reference is accurate to a few ulps.
         let small: Vec<f64> = (0..1000)
-            .map(|i| (f64::from(i) * 0.37).sin() * 10.0)
+            .map(|i| (f64::from(i) * 0.37).sin_p() * 10.0)
             .collect();
         let xs: Vec<f64> = small.iter().map(|d| d + 1e6).collect();
         let ms = small.iter().sum::<f64>() / 1000.0;

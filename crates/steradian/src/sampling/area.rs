@@ -4,6 +4,7 @@
 //! pdf 1/A, in (length unit)⁻². [`AreaSample::solid_angle_pdf`] converts it to a pdf per
 //! steradian seen from a receiver point; the irradiance estimator of a uniform
 //! emitter of radiance L is then L cosθᵢ cosθₒ / (R² pdf_A).
+use crate::math::Portable as _;
 
 use super::warps::{
     invert_concentric_disk, invert_uniform_sphere, one_minus_z, sample_concentric_disk,
@@ -291,7 +292,7 @@ impl PolygonAreaSampler {
             .iter()
             .map(|x| (*x - v[0]).abs().max_element())
             .fold(0.0, f64::max);
-        let f = 2f64.powi(-(s.log2().floor() as i32));
+        let f = 2f64.powi(-(s.log2_p().floor() as i32));
         let areas: Vec<f64> = (1..v.len() - 1)
             .map(|k| 0.5 * ((v[k] - v[0]) * f).cross((v[k + 1] - v[0]) * f).length())
             .collect();
@@ -467,7 +468,7 @@ impl SphereCapSampler {
         let omc = u[0] * self.one_minus_cos;
         let z = 1.0 - omc;
         let r = (omc * (2.0 - omc)).max(0.0).sqrt();
-        let (s, c) = (TAU * u[1]).sin_cos();
+        let (s, c) = (TAU * u[1]).sin_cos_p();
         let n = self.frame.to_world(DVec3::new(r * c, r * s, z));
         AreaSample {
             point: self.center + self.radius * n,

@@ -31,6 +31,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // The docs use the papers' math notation (pdf_A, r_in, E⊥), not code identifiers.
 #![allow(clippy::doc_markdown)]
+use crate::math::Portable as _;
 
 pub mod area;
 pub mod points;
@@ -162,5 +163,5 @@ pub(crate) fn triangle_solid_angle(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let triple = (b - a).cross(c - a).dot(a);
     let (la, lb, lc) = (a.length(), b.length(), c.length());
     let denom = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    (2.0 * triple.atan2(denom)).abs()
+    (2.0 * triple.atan2_p(denom)).abs()
 }

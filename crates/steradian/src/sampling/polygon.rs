@@ -8,6 +8,7 @@
 //!   receiver's horizon, E⊥ = ∫ max(0, cosθ) dω its projected solid angle, so that an
 //!   unoccluded uniform Lambertian polygon is estimated with zero variance. This is an
 //!   exact alternative to Peters' algorithm with the same pdf, described there.
+use crate::math::Portable as _;
 
 use super::area::pick;
 use super::spherical_triangle::SphericalTriangle;
@@ -269,9 +270,9 @@ impl ProjectedPolygon {
             Mode::Sectors { cdf, arcs }
         } else {
             let c = dirs.iter().sum::<DVec3>();
-            let reference = c.y.atan2(c.x);
+            let reference = c.y.atan2_p(c.x);
             let rel = |d: &DVec3| {
-                let mut a = d.y.atan2(d.x) - reference;
+                let mut a = d.y.atan2_p(d.x) - reference;
                 if a > PI {
                     a -= TAU;
                 } else if a < -PI {
@@ -310,7 +311,7 @@ impl ProjectedPolygon {
 
     /// The local unit vector of azimuth φ (relative to `reference`) in the meridian plane.
     fn meridian(reference: f64, phi: f64) -> (DVec2, DVec3) {
-        let (s, c) = (reference + phi).sin_cos();
+        let (s, c) = (reference + phi).sin_cos_p();
         (DVec2::new(c, s), DVec3::new(s, -c, 0.0))
     }
 
@@ -347,7 +348,7 @@ impl ProjectedPolygon {
             Mode::Sectors { cdf, arcs } => {
                 let (k, t) = pick(cdf, u[0]);
                 let (theta, w, _) = arcs[k];
-                let (st, ct) = (t * theta).sin_cos();
+                let (st, ct) = (t * theta).sin_cos_p();
                 let q = u[1].max(0.0).sqrt() * (ct * self.dirs[k] + st * w);
                 let r2 = (q.x * q.x + q.y * q.y).min(1.0);
                 DVec3::new(q.x, q.y, safe_sqrt(1.0 - r2))
@@ -438,7 +439,7 @@ impl ProjectedPolygon {
                 Some([lo + (cdf[k] - lo) * t, q.length_squared().min(1.0)])
             }
             Mode::Azimuth { reference, .. } => {
-                let mut phi = d.y.atan2(d.x) - reference;
+                let mut phi = d.y.atan2_p(d.x) - reference;
                 if phi > PI {
                     phi -= TAU;
                 } else if phi < -PI {

@@ -14,6 +14,7 @@
 //! as the span of the sub-rectangle angle — is Van Oosterom–Strackee's of the two
 //! halves, accurate for tiny and thin rectangles; x_u and y_v are clamped to the
 //! rectangle so that no sample leaves it and none is a NaN.
+use crate::math::Portable as _;
 
 use super::{DirectionSample, triangle_solid_angle};
 use crate::error::{Error, Result, finite_vec};
@@ -127,7 +128,7 @@ impl SphericalRectangle {
     #[must_use]
     pub fn sample_point(&self, u: [f64; 2]) -> DVec3 {
         let au = u[0] * self.solid_angle - self.k;
-        let (sa, ca) = au.sin_cos();
+        let (sa, ca) = au.sin_cos_p();
         let fu = (ca * self.b0 - self.b1) / sa;
         // √(fu² + b₀²) without hypot: fu is finite or caught below, and hypot is slow.
         #[allow(clippy::imprecise_flops)]

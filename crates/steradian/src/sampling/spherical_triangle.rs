@@ -20,6 +20,7 @@
 //! the triangle. This is the same map as Arvo's (and as the stable variant of Peters
 //! 2021, "BRDF importance sampling for polygonal lights", which also avoids the angle
 //! sum); [`SphericalTriangle::invert`] inverts both.
+use crate::math::Portable as _;
 
 use super::{DirectionSample, triangle_solid_angle, unit_difference};
 use crate::error::{Error, Result, finite_vec};
@@ -104,7 +105,7 @@ impl SphericalTriangle {
         let alpha = angle_between(ua.cross(ub), ua.cross(uc));
         let beta = angle_between(ub.cross(uc), ub.cross(ua));
         let gamma = angle_between(uc.cross(ua), uc.cross(ub));
-        let (sin_alpha, cos_alpha) = alpha.sin_cos();
+        let (sin_alpha, cos_alpha) = alpha.sin_cos_p();
         Ok(Self {
             a: ua,
             b: ub,
@@ -148,11 +149,11 @@ impl SphericalTriangle {
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         let psi = 0.5 * u[0] * self.solid_angle;
-        let (sp, cp) = psi.sin_cos();
+        let (sp, cp) = psi.sin_cos_p();
         let half = (self.k * sp)
-            .atan2(self.g * cp - self.h * sp)
+            .atan2_p(self.g * cp - self.h * sp)
             .clamp(0.0, 0.5 * PI);
-        let (sh, ch) = half.sin_cos();
+        let (sh, ch) = half.sin_cos_p();
         let cp_minus_a = -2.0 * sh * sh * self.a + 2.0 * sh * ch * self.c_perp;
         let cp_minus_b = cp_minus_a - self.b_minus_a;
         DirectionSample {
@@ -177,7 +178,7 @@ impl SphericalTriangle {
     #[must_use]
     pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
         let area = u[0] * self.arvo_area;
-        let (s, t) = (area - self.alpha).sin_cos();
+        let (s, t) = (area - self.alpha).sin_cos_p();
         let uu = t - self.cos_alpha;
         let v = s + self.sin_alpha * self.cos_c;
         let mut q = ((v * t - uu * s) * self.cos_alpha - v) / ((v * s + uu * t) * self.sin_alpha);
@@ -232,9 +233,9 @@ impl SphericalTriangle {
         if cp.dot(self.c_perp) < 0.0 {
             cp = -cp;
         }
-        let phi = cp.dot(self.c_perp).atan2(cp.dot(self.a));
-        let (sphi, cphi) = phi.sin_cos();
-        let sub = 2.0 * (self.g * sphi).atan2(self.k * (1.0 + cphi) + self.h * sphi);
+        let phi = cp.dot(self.c_perp).atan2_p(cp.dot(self.a));
+        let (sphi, cphi) = phi.sin_cos_p();
+        let sub = 2.0 * (self.g * sphi).atan2_p(self.k * (1.0 + cphi) + self.h * sphi);
         let u0 = (sub / self.solid_angle).clamp(0.0, 1.0);
         let cp_minus_b = (cp - self.a) - self.b_minus_a;
         let den = cp_minus_b.length_squared();

@@ -2,6 +2,7 @@
 //!
 //! All directions are in the local frame (+Z = receiver normal or cone axis), all pdfs
 //! per steradian. u = (u₀, u₁) ∈ [0, 1)².
+use crate::math::Portable as _;
 
 use super::DirectionSample;
 use crate::error::{Error, Result, finite};
@@ -10,7 +11,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 /// u₁ of an azimuth: atan2(y, x)/(2π) wrapped into [0, 1).
 pub(crate) fn azimuth_fraction(x: f64, y: f64) -> f64 {
-    let mut f = y.atan2(x) / TAU;
+    let mut f = y.atan2_p(x) / TAU;
     if f < 0.0 {
         f += 1.0;
     }
@@ -48,7 +49,7 @@ pub fn sample_concentric_disk(u: [f64; 2]) -> DVec2 {
     } else {
         (b, FRAC_PI_2 - FRAC_PI_4 * (a / b))
     };
-    let (s, c) = theta.sin_cos();
+    let (s, c) = theta.sin_cos_p();
     DVec2::new(r * c, r * s)
 }
 
@@ -66,10 +67,10 @@ pub fn invert_concentric_disk(p: DVec2) -> Option<[f64; 2]> {
             return Some([0.5, 0.5]);
         }
         let a = rad.copysign(p.x);
-        (a, a * (p.y / p.x).atan() / FRAC_PI_4)
+        (a, a * (p.y / p.x).atan_p() / FRAC_PI_4)
     } else {
         let b = rad.copysign(p.y);
-        (b * (p.x / p.y).atan() / FRAC_PI_4, b)
+        (b * (p.x / p.y).atan_p() / FRAC_PI_4, b)
     };
     Some([(a + 1.0) * 0.5, (b + 1.0) * 0.5])
 }
@@ -86,7 +87,7 @@ pub fn invert_concentric_disk(p: DVec2) -> Option<[f64; 2]> {
 pub fn sample_uniform_sphere(u: [f64; 2]) -> DirectionSample {
     let z = 1.0 - 2.0 * u[0];
     let r = 2.0 * (u[0] * (1.0 - u[0])).max(0.0).sqrt();
-    let (s, c) = (TAU * u[1]).sin_cos();
+    let (s, c) = (TAU * u[1]).sin_cos_p();
     DirectionSample {
         dir: DVec3::new(r * c, r * s, z),
         pdf: uniform_sphere_pdf(),
@@ -119,7 +120,7 @@ pub fn invert_uniform_sphere(dir: DVec3) -> Option<[f64; 2]> {
 pub fn sample_uniform_hemisphere(u: [f64; 2]) -> DirectionSample {
     let z = u[0];
     let r = ((1.0 - z) * (1.0 + z)).max(0.0).sqrt();
-    let (s, c) = (TAU * u[1]).sin_cos();
+    let (s, c) = (TAU * u[1]).sin_cos_p();
     DirectionSample {
         dir: DVec3::new(r * c, r * s, z),
         pdf: 0.5 / PI,
@@ -194,7 +195,7 @@ pub fn invert_cosine_hemisphere(dir: DVec3) -> Option<[f64; 2]> {
 pub fn sample_cosine_hemisphere_polar(u: [f64; 2]) -> DirectionSample {
     let r = u[0].max(0.0).sqrt();
     let z = (1.0 - u[0]).max(0.0).sqrt();
-    let (s, c) = (TAU * u[1]).sin_cos();
+    let (s, c) = (TAU * u[1]).sin_cos_p();
     DirectionSample {
         dir: DVec3::new(r * c, r * s, z),
         pdf: z / PI,
@@ -241,7 +242,7 @@ impl Cone {
                 format!("must be in (0, π] (got {alpha})"),
             ));
         }
-        let s = (0.5 * alpha).sin();
+        let s = (0.5 * alpha).sin_p();
         Ok(Self {
             one_minus_cos: 2.0 * s * s,
         })
@@ -309,7 +310,7 @@ impl Cone {
         let omc = u[0] * self.one_minus_cos;
         let z = 1.0 - omc;
         let r = (omc * (2.0 - omc)).max(0.0).sqrt();
-        let (s, c) = (TAU * u[1]).sin_cos();
+        let (s, c) = (TAU * u[1]).sin_cos_p();
         DirectionSample {
             dir: DVec3::new(r * c, r * s, z),
             pdf: 1.0 / self.solid_angle(),
@@ -355,8 +356,8 @@ impl Cone {
 #[must_use]
 pub fn sample_theta_phi(u: [f64; 2]) -> DirectionSample {
     let theta = u[0] * FRAC_PI_2;
-    let (st, ct) = theta.sin_cos();
-    let (s, c) = (TAU * u[1]).sin_cos();
+    let (st, ct) = theta.sin_cos_p();
+    let (s, c) = (TAU * u[1]).sin_cos_p();
     DirectionSample {
         dir: DVec3::new(st * c, st * s, ct),
         pdf: if st > 0.0 {
@@ -374,7 +375,7 @@ pub fn theta_phi_pdf(dir: DVec3) -> f64 {
     if !(dir.z >= 0.0) {
         return 0.0;
     }
-    let st = dir.x.hypot(dir.y);
+    let st = dir.x.hypot_p(dir.y);
     if st > 0.0 {
         1.0 / (PI * PI * st)
     } else {
@@ -389,7 +390,7 @@ pub fn invert_theta_phi(dir: DVec3) -> Option<[f64; 2]> {
     if !(dir.z >= 0.0) {
         return None;
     }
-    let theta = dir.x.hypot(dir.y).atan2(dir.z);
+    let theta = dir.x.hypot_p(dir.y).atan2_p(dir.z);
     Some([(theta / FRAC_PI_2).min(1.0), azimuth_fraction(dir.x, dir.y)])
 }
 
@@ -437,5 +438,5 @@ pub fn naive_theta_phi_limit_uniform_sky(l0: f64) -> f64 {
 /// true E = π L₀ sin²α (W m⁻²).
 #[must_use]
 pub fn naive_theta_phi_limit_cap_sky(l0: f64, alpha: f64) -> f64 {
-    TAU * l0 * alpha.clamp(0.0, FRAC_PI_2).sin()
+    TAU * l0 * alpha.clamp(0.0, FRAC_PI_2).sin_p()
 }
