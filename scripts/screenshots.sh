@@ -19,7 +19,8 @@ trap 'kill "$xvfb" 2>/dev/null || true' EXIT
 sleep 1
 runtime=$(mktemp -d)
 
-lessons=(plane_angle solid_angle small_patch footprint spherical_patch)
+lessons=(plane_angle solid_angle small_patch footprint spherical_patch irradiance theta_phi
+  rectangle_light estimator_race failures)
 status=0
 for id in "${lessons[@]}"; do
   png="$out/$id.png"
