@@ -4,7 +4,9 @@ use crate::output::{Table, json, num};
 use crate::study_args::{Common, csv_num};
 use serde::Serialize;
 use std::fmt::Write as _;
+use steradian::estimate::estimators::EstimatorKind;
 use steradian::estimate::study;
+use steradian::sampling::points::PointSet;
 
 /// Arguments of `steradian compare`.
 #[derive(Debug, clap::Args)]
@@ -14,6 +16,12 @@ pub struct Args {
     /// Samples per run (quadrature: nodes).
     #[arg(long, default_value_t = 16_384, allow_negative_numbers = true)]
     samples: u64,
+    /// Only these estimators (comma-separated names, see `steradian estimators`).
+    #[arg(long, value_name = "NAME,...")]
+    estimators: Option<String>,
+    /// Only these point sets (comma-separated: random, jittered, sobol, grid).
+    #[arg(long, value_name = "SET,...")]
+    points: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -35,12 +43,45 @@ struct CompareJson<'a> {
     rows: Vec<RowJson<'a>>,
 }
 
+/// The (estimator, point set) pairs `--estimators` and `--points` keep (all by default).
+fn pairs(
+    args: &Args,
+    scene: &steradian::scene::Scene,
+) -> Result<Vec<(EstimatorKind, Option<PointSet>)>, String> {
+    let estimators = args
+        .estimators
+        .as_deref()
+        .map(study::parse_estimators)
+        .transpose()
+        .map_err(|e| e.to_string())?;
+    let points = args
+        .points
+        .as_deref()
+        .map(study::parse_point_sets)
+        .transpose()
+        .map_err(|e| e.to_string())?;
+    let pairs = study::select(scene, estimators.as_deref(), points.as_deref());
+    if pairs.is_empty() {
+        let option = if args.points.is_some() {
+            "--points"
+        } else {
+            "--estimators"
+        };
+        return Err(format!(
+            "{option}: no applicable estimator and point set left by the filters"
+        ));
+    }
+    Ok(pairs)
+}
+
 /// Runs `steradian compare`.
 pub fn run(args: &Args) -> Result<String, String> {
     let scene = args.common.prepare()?;
     let reference = study::reference(&scene).map_err(|e| e.to_string())?;
-    let rows = study::compare(
+    let pairs = pairs(args, &scene)?;
+    let rows = study::compare_pairs(
         &scene,
+        pairs,
         args.samples,
         args.common.runs,
         args.common.seed,

@@ -6,6 +6,7 @@
 //! steradian converge SCENE --estimator NAME [--points random|jittered|sobol] [--samples N]
 //!                          [--runs R] [--seed S] [--json|--csv]
 //! steradian compare SCENE [--samples N] [--runs R] [--seed S] [--json|--csv]
+//!                        [--estimators A,B,...] [--points P,Q,...]
 //! steradian estimators
 //! ```
 //!

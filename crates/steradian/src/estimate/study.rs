@@ -222,8 +222,32 @@ pub fn compare(
     progress: &mut dyn FnMut(usize, usize, &ComparisonRow),
     cancel: Option<&AtomicBool>,
 ) -> Result<Vec<ComparisonRow>> {
+    compare_pairs(
+        scene,
+        applicable(scene),
+        samples,
+        runs,
+        seed,
+        progress,
+        cancel,
+    )
+}
+
+/// The speed-vs-accuracy table of the given (estimator, point set) pairs (as listed by
+/// [`applicable`] or [`select`]), in their order; [`compare`] runs every applicable pair.
+///
+/// # Errors
+/// As [`compare`].
+pub fn compare_pairs(
+    scene: &Scene,
+    pairs: Vec<(EstimatorKind, Option<PointSet>)>,
+    samples: u64,
+    runs: u32,
+    seed: u64,
+    progress: &mut dyn FnMut(usize, usize, &ComparisonRow),
+    cancel: Option<&AtomicBool>,
+) -> Result<Vec<ComparisonRow>> {
     let reference = reference(scene)?;
-    let pairs = applicable(scene);
     let total = pairs.len();
     let mut rows = Vec::with_capacity(total);
     for (i, (kind, points)) in pairs.into_iter().enumerate() {
@@ -242,4 +266,285 @@ pub fn compare(
         rows.push(row);
     }
     Ok(rows)
+}
+
+/// The estimators named in a comma-separated `list` (e.g. `area,solid-angle`), in the
+/// order given, duplicates dropped.
+///
+/// # Errors
+/// `--estimators: unknown estimator "x" (expected one of …)`, or
+/// `--estimators: empty list` when no name is given.
+pub fn parse_estimators(list: &str) -> Result<Vec<EstimatorKind>> {
+    let mut v = Vec::new();
+    for name in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let kind = EstimatorKind::from_name(name).map_err(|e| match e {
+            Error::Invalid { reason, .. } => Error::invalid("--estimators", reason),
+            other => other,
+        })?;
+        if !v.contains(&kind) {
+            v.push(kind);
+        }
+    }
+    if v.is_empty() {
+        return Err(Error::invalid("--estimators", "empty list"));
+    }
+    Ok(v)
+}
+
+/// The point sets named in a comma-separated `list` (`random`, `jittered`, `sobol`, and
+/// [`GRID`] for the quadrature rules, written `None`), duplicates dropped.
+///
+/// # Errors
+/// `--points: unknown point set "x" (expected random, jittered, sobol or grid)`, or
+/// `--points: empty list`.
+pub fn parse_point_sets(list: &str) -> Result<Vec<Option<PointSet>>> {
+    let mut v = Vec::new();
+    for name in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let p = if name == GRID {
+            None
+        } else {
+            Some(point_set(name).map_err(|_| {
+                Error::invalid(
+                    "--points",
+                    format!(
+                        "unknown point set \"{name}\" (expected random, jittered, sobol or grid)"
+                    ),
+                )
+            })?)
+        };
+        if !v.contains(&p) {
+            v.push(p);
+        }
+    }
+    if v.is_empty() {
+        return Err(Error::invalid("--points", "empty list"));
+    }
+    Ok(v)
+}
+
+/// The pairs of [`applicable`] whose estimator is in `estimators` and whose point set is
+/// in `points` (`None` for a filter keeps everything; quadrature's point set is `None`,
+/// i.e. [`GRID`]), in [`applicable`]'s order.
+#[must_use]
+pub fn select(
+    scene: &Scene,
+    estimators: Option<&[EstimatorKind]>,
+    points: Option<&[Option<PointSet>]>,
+) -> Vec<(EstimatorKind, Option<PointSet>)> {
+    applicable(scene)
+        .into_iter()
+        .filter(|(k, p)| {
+            estimators.is_none_or(|e| e.contains(k)) && points.is_none_or(|ps| ps.contains(p))
+        })
+        .collect()
+}
+
+/// The speed-vs-accuracy figures of a convergence study's last row, with the formulas of
+/// the comparison table ([`compare`]), so that a progressive study (the app's race) and
+/// `compare` at the same N, runs and seed report the same mean, RMSE and variance:
+///
+/// * Monte Carlo: variance per sample s² = N·se² (se the row's standard error, W m⁻²);
+///   ns/sample = row seconds / (N·R); efficiency = 1 / (s² × seconds per sample);
+///   time to a relative standard error of 1e-3 = s² / (1e-3·|E|)² × seconds per sample
+///   (ms), `None` when the measured bias |mean − E| exceeds 1e-3·|E| + 4·se/√R.
+/// * A deterministic rule (`kind.is_quadrature()`): s² = N·error²; ns/sample = row
+///   seconds / N; time to 1e-3 = the seconds of the first row whose |error| ≤ 1e-3·|E|
+///   (ms), `None` when none does.
+///
+/// `reference` is E (W m⁻²; scale 1 when 0). Returns `None` when `rows` is empty.
+#[must_use]
+pub fn figures(kind: EstimatorKind, rows: &[Row], reference: f64, runs: u32) -> Option<CompareRow> {
+    let row = *rows.last()?;
+    let scale = if reference == 0.0 {
+        1.0
+    } else {
+        reference.abs()
+    };
+    let target = 1e-3 * scale;
+    let n = row.samples as f64;
+    if kind.is_quadrature() {
+        let err = row.mean - reference;
+        let var = n * err * err;
+        let ns = row.seconds * 1e9 / n.max(1.0);
+        let ms = rows
+            .iter()
+            .find(|r| (r.mean - reference).abs() <= target)
+            .map(|r| r.seconds * 1e3);
+        return Some(CompareRow {
+            mean: row.mean,
+            rmse: err.abs(),
+            variance_per_sample: var,
+            ns_per_sample: ns,
+            efficiency: efficiency(var, ns),
+            ms_to_rel_1e3: ms,
+            nonfinite: 0,
+        });
+    }
+    let runs = runs.max(1);
+    let var = row.std_error * row.std_error * n;
+    let ns = row.seconds * 1e9 / (n * f64::from(runs));
+    let se_of_mean = row.std_error / f64::from(runs).sqrt();
+    let bias = (row.mean - reference).abs();
+    let ms = if bias > target + 4.0 * se_of_mean {
+        None
+    } else {
+        Some(var / (target * target) * ns * 1e-6)
+    };
+    Some(CompareRow {
+        mean: row.mean,
+        rmse: row.rmse,
+        variance_per_sample: var,
+        ns_per_sample: ns,
+        efficiency: efficiency(var, ns),
+        ms_to_rel_1e3: ms,
+        nonfinite: row.nonfinite,
+    })
+}
+
+/// 1 / (variance × seconds per sample); +∞ is reported as `f64::MAX` (as in [`compare`]).
+fn efficiency(var: f64, ns: f64) -> f64 {
+    let e = 1.0 / (var * ns * 1e-9);
+    if e.is_finite() { e } else { f64::MAX }
+}
+
+/// Cumulative compute time of a study's rows: element i is the sum of the seconds of
+/// rows 0..=i (s), the x axis of the speed-vs-accuracy chart.
+#[must_use]
+pub fn cumulative_seconds(rows: &[Row]) -> Vec<f64> {
+    rows.iter()
+        .scan(0.0, |t, r| {
+            *t += r.seconds;
+            Some(*t)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Scene {
+        Scene::from_toml_str(include_str!(
+            "../../../../assets/scenes/rectangle_light.toml"
+        ))
+        .expect("the preset parses")
+    }
+
+    #[test]
+    fn figures_of_a_convergence_study_equal_compare_at_the_same_n_runs_and_seed() {
+        let scene = square();
+        let reference = reference(&scene).expect("exact E");
+        // Exact E of the unit square at height 1 (Lambert's polygon formula, independent of the estimators).
+        assert!(
+            (reference - 0.752_274_688_454_107).abs() < 1e-12,
+            "reference {reference}"
+        );
+        for (kind, points) in [
+            (EstimatorKind::Area, PointSet::Sobol),
+            (EstimatorKind::CosineHemisphere, PointSet::Random),
+            (EstimatorKind::SolidAngle, PointSet::Jittered),
+        ] {
+            let spec = Spec {
+                estimator: kind,
+                points,
+                samples: 4096,
+                runs: 4,
+                seed: 7,
+            };
+            let mut job = converge_job(&scene, &spec).expect("a job");
+            job.step(u64::MAX).expect("runs");
+            let f = figures(kind, job.rows(), reference, 4).expect("rows");
+            let c = compare_one(
+                work(&scene, kind, points, 7).expect("work"),
+                reference,
+                4096,
+                4,
+            )
+            .expect("compare");
+            assert_eq!(f.mean.to_bits(), c.mean.to_bits(), "{kind:?} mean");
+            assert_eq!(f.rmse.to_bits(), c.rmse.to_bits(), "{kind:?} rmse");
+            assert_eq!(
+                f.variance_per_sample.to_bits(),
+                c.variance_per_sample.to_bits(),
+                "{kind:?} variance"
+            );
+            assert_eq!(
+                f.ms_to_rel_1e3.is_some(),
+                c.ms_to_rel_1e3.is_some(),
+                "{kind:?} reaches 1e-3"
+            );
+        }
+    }
+
+    #[test]
+    fn figures_follow_the_documented_formulas() {
+        let row = Row {
+            samples: 100,
+            mean: 1.0,
+            std_error: 0.1,
+            rmse: 0.05,
+            rel_rmse: 0.05,
+            nonfinite: 0,
+            zero_pdf: 0,
+            seconds: 4e-6,
+        };
+        let f = figures(EstimatorKind::Area, &[row], 1.0, 4).expect("a row");
+        // s² = N se² = 100 × 0.01 = 1; 4 µs over 400 samples = 10 ns; 1 / (1 × 1e-8) = 1e8;
+        // (1 / 1e-6) samples × 10 ns = 10 ms.
+        assert!((f.variance_per_sample - 1.0).abs() < 1e-12, "{f:?}");
+        assert!((f.ns_per_sample - 10.0).abs() < 1e-9, "{f:?}");
+        assert!((f.efficiency / 1e8 - 1.0).abs() < 1e-9, "{f:?}");
+        assert!(
+            f.ms_to_rel_1e3.is_some_and(|m| (m - 10.0).abs() < 1e-9),
+            "{f:?}"
+        );
+        let biased = Row { mean: 1.5, ..row };
+        let f = figures(EstimatorKind::Area, &[biased], 1.0, 4).expect("a row");
+        assert_eq!(f.ms_to_rel_1e3, None, "bias 0.5 > 1e-3 + 4·0.1/√4");
+        assert_eq!(figures(EstimatorKind::Area, &[], 1.0, 4), None, "no rows");
+        let q = Row {
+            mean: 1.0005,
+            seconds: 0.002,
+            ..row
+        };
+        let f = figures(EstimatorKind::QuadratureGauss, &[row, q], 1.0, 4).expect("rows");
+        assert!((f.rmse - 5e-4).abs() < 1e-12, "quadrature error {f:?}");
+        assert!(
+            f.ms_to_rel_1e3.is_some_and(|m| (m - 0.004).abs() < 1e-12),
+            "the first row within 1e-3: {f:?}"
+        );
+        assert_eq!(
+            cumulative_seconds(&[row, q]),
+            vec![4e-6, 4e-6 + 0.002],
+            "running sum"
+        );
+    }
+
+    #[test]
+    fn filters_parse_and_select_exactly_the_named_pairs() {
+        let scene = square();
+        let e = parse_estimators("area, solid-angle,area").expect("names");
+        assert_eq!(
+            e,
+            vec![EstimatorKind::Area, EstimatorKind::SolidAngle],
+            "order kept, duplicates dropped"
+        );
+        let p = parse_point_sets("sobol,grid").expect("names");
+        assert_eq!(p, vec![Some(PointSet::Sobol), None], "grid is None");
+        let pairs = select(&scene, Some(&e), Some(&p));
+        assert_eq!(
+            pairs,
+            vec![
+                (EstimatorKind::Area, Some(PointSet::Sobol)),
+                (EstimatorKind::SolidAngle, Some(PointSet::Sobol)),
+            ],
+            "exactly the named pairs"
+        );
+        assert_eq!(select(&scene, None, None), applicable(&scene), "no filter");
+        let err = parse_estimators("area,nope").expect_err("unknown");
+        assert_eq!(err.field(), "--estimators", "names the option: {err}");
+        let err = parse_point_sets("halton").expect_err("unknown");
+        assert_eq!(err.field(), "--points", "names the option: {err}");
+        assert!(parse_estimators(" , ").is_err(), "empty list");
+    }
 }
