@@ -15,6 +15,7 @@ pub mod core_api;
 pub mod emitter;
 pub mod format;
 pub mod i18n;
+pub mod jobs;
 pub mod lessons;
 pub mod presets;
 pub mod sphere;

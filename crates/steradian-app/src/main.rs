@@ -2,10 +2,12 @@
 //!
 //! ```text
 //! steradian-app [--lesson ID] [--step N] [--screenshot PATH] [--exit-after-frames N]
-//!               [--fresh] [--frame-stats] [--size WxH]
+//!               [--fresh] [--frame-stats] [--size WxH] [--run]
 //! ```
 //! `--screenshot PATH --exit-after-frames N` runs N frames, saves a PNG of the window and
-//! exits (used by `scripts/screenshots.sh`). `--fresh` ignores the saved state.
+//! exits (used by `scripts/screenshots.sh`). `--fresh` ignores the saved state. `--run`
+//! starts the open lesson's run at launch (the estimator race; it prints a summary line
+//! when done: `scripts/race_chart.sh` waits for it).
 #![forbid(unsafe_code)]
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -42,10 +44,11 @@ fn parse_args() -> Result<(steradian_app::Options, [f32; 2]), String> {
             }
             "--fresh" => o.fresh = true,
             "--frame-stats" => o.frame_stats = true,
+            "--run" => steradian_app::lessons::start_race_at_launch(),
             "--help" | "-h" => {
                 return Err(
                     "usage: steradian-app [--lesson ID] [--step N] [--screenshot PATH] \
-                     [--exit-after-frames N] [--fresh] [--frame-stats] [--size WxH]"
+                     [--exit-after-frames N] [--fresh] [--frame-stats] [--size WxH] [--run]"
                         .into(),
                 );
             }

@@ -12,12 +12,16 @@ use crate::i18n::Lang;
 
 mod footprint;
 mod plane_angle;
+mod race;
 mod small_patch;
 mod solid_angle;
 mod spherical_patch;
 
 pub use footprint::Footprint;
 pub use plane_angle::PlaneAngle;
+pub use race::{
+    EstimatorRace, RaceConfig, Study as RaceStudy, start_at_launch as start_race_at_launch,
+};
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
 pub use spherical_patch::SphericalPatch;
@@ -86,6 +90,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<SmallPatch>::default(),
         Box::<Footprint>::default(),
         Box::<SphericalPatch>::default(),
+        Box::<EstimatorRace>::default(),
     ]
 }
 

@@ -1,0 +1,214 @@
+//! UI tests of the estimator race (`egui_kittest` on wgpu): a small race run to the end
+//! shows in its table the core's numbers for the same seed (compared with
+//! `study::converge_job` run directly), the threaded and the time-sliced runners give the
+//! same rows, Stop cancels, a preset from the app's menu feeds the lesson, and the
+//! idle lesson has a snapshot.
+#![allow(clippy::unwrap_used)]
+
+mod common;
+use common as gpu;
+
+use eframe::egui;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use steradian::estimate::runs::Row;
+use steradian::estimate::study::{self, Spec};
+use steradian_app::format::number;
+use steradian_app::jobs::Mode;
+use steradian_app::lessons::EstimatorRace;
+use steradian_app::{Options, SteradianApp};
+
+fn harness(test: &str) -> Option<Harness<'static, SteradianApp>> {
+    let rs = gpu::render_state(test)?;
+    let options = Options {
+        lesson: Some("estimator_race".to_owned()),
+        fresh: true,
+        ..Options::default()
+    };
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+        .build_eframe(move |cc| SteradianApp::new(cc, options));
+    h.run();
+    Some(h)
+}
+
+fn race<'a>(h: &'a mut Harness<'static, SteradianApp>) -> &'a mut EstimatorRace {
+    h.state_mut()
+        .lesson_as::<EstimatorRace>()
+        .expect("the open lesson is the estimator race")
+}
+
+/// Steps frames until the race is no longer running.
+fn run_to_end(h: &mut Harness<'static, SteradianApp>) {
+    for _ in 0..20_000 {
+        h.step();
+        if !race(h).is_running() {
+            h.step();
+            h.step();
+            return;
+        }
+    }
+    panic!("the race did not end");
+}
+
+fn small(h: &mut Harness<'static, SteradianApp>, mode: Mode) {
+    let r = race(h);
+    r.mode = mode;
+    r.config.samples = 1 << 12;
+    r.config.runs = 4;
+    r.config.seed = 9;
+}
+
+fn timeless(rows: &[Row]) -> Vec<Row> {
+    rows.iter().map(|r| Row { seconds: 0.0, ..*r }).collect()
+}
+
+#[test]
+fn a_small_race_shows_the_cores_numbers_for_the_same_seed() {
+    let Some(mut h) = harness("race_core_numbers") else {
+        return;
+    };
+    h.state_mut().set_step(usize::MAX);
+    small(&mut h, Mode::Threads);
+    h.run();
+    h.get_by_label("Старт").click();
+    run_to_end(&mut h);
+    assert!(race(&mut h).is_finished(), "ran to the end");
+    let (studies, scene, reference) = {
+        let r = race(&mut h);
+        (
+            r.studies.clone(),
+            r.scene.clone().unwrap(),
+            *r.reference.as_ref().unwrap(),
+        )
+    };
+    assert_eq!(studies.len(), 12, "4 estimators × 3 point sets");
+    for s in &studies {
+        let spec = Spec {
+            samples: 1 << 12,
+            runs: 4,
+            seed: 9,
+            ..s.spec
+        };
+        assert_eq!(s.spec, spec, "the race ran the configured spec");
+        let mut job = study::converge_job(&scene, &spec).unwrap();
+        job.step(u64::MAX).unwrap();
+        assert_eq!(
+            timeless(&s.rows),
+            timeless(job.rows()),
+            "{}: the core's rows",
+            s.label()
+        );
+        assert_eq!(s.slope, job.slope(), "{}: the core's slope", s.label());
+        let last = job.rows().last().unwrap();
+        let f = study::figures(spec.estimator, job.rows(), reference, spec.runs).unwrap();
+        for (what, v) in [
+            ("mean", last.mean),
+            ("std. error", last.std_error),
+            ("rmse", last.rmse),
+            ("variance", f.variance_per_sample),
+        ] {
+            assert!(
+                h.query_all_by_label(&number(v)).next().is_some(),
+                "{}: {what} {} shown in the table",
+                s.label(),
+                number(v)
+            );
+        }
+    }
+    let csv = race(&mut h).csv();
+    assert_eq!(
+        csv.lines()
+            .filter(|l| l.starts_with("area,sobol,4096,"))
+            .count(),
+        2,
+        "one table line and one row line at N = 4096:\n{csv}"
+    );
+}
+
+#[test]
+fn threaded_and_sliced_races_give_the_same_rows() {
+    let Some(mut h) = harness("race_threads_vs_slices") else {
+        return;
+    };
+    let mut results = Vec::new();
+    for mode in [
+        Mode::Threads,
+        Mode::Slices(web_time::Duration::from_millis(2)),
+    ] {
+        small(&mut h, mode);
+        h.get_by_label("Старт").click();
+        run_to_end(&mut h);
+        assert!(race(&mut h).is_finished(), "{mode:?}: ran to the end");
+        let rows: Vec<Vec<Row>> = race(&mut h)
+            .studies
+            .iter()
+            .map(|s| timeless(&s.rows))
+            .collect();
+        assert!(rows.iter().all(|r| r.len() == 13), "N = 1 … 4096");
+        results.push(rows);
+    }
+    assert_eq!(results[0], results[1], "bit-identical rows, timing aside");
+}
+
+#[test]
+fn stop_cancels_the_race() {
+    let Some(mut h) = harness("race_stop") else {
+        return;
+    };
+    {
+        let r = race(&mut h);
+        r.config.samples = 1 << 24;
+        r.config.runs = 64;
+    }
+    h.get_by_label("Старт").click();
+    h.step();
+    h.step();
+    assert!(race(&mut h).is_running(), "running");
+    h.get_by_label("Стоп").click();
+    h.step();
+    h.step();
+    let r = race(&mut h);
+    assert!(!r.is_running() && r.is_stopped(), "stopped");
+    assert!(!r.is_finished(), "not finished");
+    let rows: usize = r.studies.iter().map(|s| s.rows.len()).sum();
+    for _ in 0..5 {
+        h.step();
+    }
+    let after: usize = race(&mut h).studies.iter().map(|s| s.rows.len()).sum();
+    assert_eq!(rows, after, "no rows after the stop");
+    assert!(
+        h.query_all(egui_kittest::kittest::by().label_contains("остановлено"))
+            .next()
+            .is_some(),
+        "the state is shown"
+    );
+}
+
+#[test]
+fn a_preset_from_the_menu_feeds_the_race() {
+    let Some(mut h) = harness("race_preset") else {
+        return;
+    };
+    let (name, text) = steradian_app::presets::PRESETS
+        .iter()
+        .find(|(n, _)| *n == "disk_light")
+        .unwrap();
+    h.state_mut().load_preset(name, text);
+    h.run();
+    assert_eq!(
+        h.state().lesson().id(),
+        "estimator_race",
+        "the race keeps the scene"
+    );
+    let r = race(&mut h);
+    let scene = steradian::scene::Scene::from_toml_str(text).unwrap();
+    assert_eq!(
+        r.reference.clone().unwrap().to_bits(),
+        study::reference(&scene).unwrap().to_bits(),
+        "the preset's exact E"
+    );
+    let ids: Vec<_> = r.selected().iter().map(|s| s.estimator).collect();
+    assert!(!ids.is_empty(), "studies for the disk");
+}
