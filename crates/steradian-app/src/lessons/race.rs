@@ -138,6 +138,7 @@ pub struct EstimatorRace {
     message: Arc<Mutex<Option<String>>>,
     frame_secs: Vec<f64>,
     last_frame: Option<web_time::Instant>,
+    pixels_per_point: f32,
 }
 
 impl Default for EstimatorRace {
@@ -163,6 +164,7 @@ impl Default for EstimatorRace {
             message: Arc::new(Mutex::new(None)),
             frame_secs: Vec::new(),
             last_frame: None,
+            pixels_per_point: 1.0,
         }
     }
 }
@@ -384,9 +386,19 @@ impl EstimatorRace {
             v.get(((v.len().max(1) - 1) as f64 * q) as usize)
                 .map_or(0.0, |x| x * 1e3)
         };
+        let chart = self.speed_rect.map_or_else(String::new, |r| {
+            let r = r * self.pixels_per_point;
+            format!(
+                "; speed chart {:.0}x{:.0}+{:.0}+{:.0} px",
+                r.width(),
+                r.height(),
+                r.min.x,
+                r.min.y
+            )
+        });
         format!(
             "estimator race: done: {} studies, N up to {}, {} runs, wall {:.3} s; {} frames, \
-             frame interval median {:.2} ms p95 {:.2} ms max {:.2} ms",
+             frame interval median {:.2} ms p95 {:.2} ms max {:.2} ms{chart}",
             self.studies.len(),
             self.config.samples,
             self.config.runs,
@@ -517,45 +529,54 @@ impl EstimatorRace {
 
     fn estimate_chart(&self, ui: &mut egui::Ui, lang: Lang, size: egui::Vec2) -> egui::Rect {
         let reference = self.reference.as_ref().ok().copied();
-        Plot::new("race_estimate")
-            .width(size.x)
-            .height(size.y)
-            .legend(Legend::default())
-            .x_axis_label("N")
-            .y_axis_label(lang.tr("оценка E, Вт/м²", "estimate E, W/m²"))
-            .x_axis_formatter(pow10_label)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                if let Some(e) = reference {
-                    plot.hline(
-                        HLine::new(lang.tr("точное E", "exact E"), e)
-                            .color(Color32::GRAY)
-                            .width(1.5),
-                    );
-                }
-                for (i, s) in self.studies.iter().enumerate() {
-                    let c = self.color(i);
-                    let xs: Vec<f64> = s.rows.iter().map(|r| (r.samples as f64).log10()).collect();
-                    let lo: Vec<f64> = s.rows.iter().map(|r| r.mean - 2.0 * r.std_error).collect();
-                    let hi: Vec<f64> = s.rows.iter().map(|r| r.mean + 2.0 * r.std_error).collect();
-                    if xs.len() > 1 {
-                        plot.add(
-                            FilledArea::new("", &xs, &lo, &hi)
-                                .fill_color(c.gamma_multiply(0.12))
-                                .allow_hover(false),
+        ui.scope(|ui| {
+            Plot::new("race_estimate")
+                .width(size.x)
+                .height(size.y)
+                .legend(
+                    Legend::default()
+                        .text_style(egui::TextStyle::Small)
+                        .background_alpha(0.6),
+                )
+                .x_axis_label("N")
+                .y_axis_label(lang.tr("оценка E, Вт/м²", "estimate E, W/m²"))
+                .x_axis_formatter(pow10_label)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    if let Some(e) = reference {
+                        plot.hline(
+                            HLine::new(lang.tr("точное E", "exact E"), e)
+                                .color(Color32::GRAY)
+                                .width(1.5),
                         );
                     }
-                    let pts: Vec<[f64; 2]> =
-                        xs.iter().zip(&s.rows).map(|(x, r)| [*x, r.mean]).collect();
-                    plot.line(
-                        Line::new(s.label(), PlotPoints::from(pts))
-                            .color(c)
-                            .style(style_of(s.points)),
-                    );
-                }
-            })
-            .response
-            .rect
+                    for (i, s) in self.studies.iter().enumerate() {
+                        let c = self.color(i);
+                        let xs: Vec<f64> =
+                            s.rows.iter().map(|r| (r.samples as f64).log10()).collect();
+                        let lo: Vec<f64> =
+                            s.rows.iter().map(|r| r.mean - 2.0 * r.std_error).collect();
+                        let hi: Vec<f64> =
+                            s.rows.iter().map(|r| r.mean + 2.0 * r.std_error).collect();
+                        if xs.len() > 1 {
+                            plot.add(
+                                FilledArea::new("", &xs, &lo, &hi)
+                                    .fill_color(c.gamma_multiply(0.12))
+                                    .allow_hover(false),
+                            );
+                        }
+                        let pts: Vec<[f64; 2]> =
+                            xs.iter().zip(&s.rows).map(|(x, r)| [*x, r.mean]).collect();
+                        plot.line(
+                            Line::new(s.label(), PlotPoints::from(pts))
+                                .color(c)
+                                .style(style_of(s.points)),
+                        );
+                    }
+                });
+        })
+        .response
+        .rect
     }
 
     fn error_chart(&self, ui: &mut egui::Ui, lang: Lang, size: egui::Vec2) -> egui::Rect {
@@ -565,70 +586,85 @@ impl EstimatorRace {
             .find_map(|s| s.rows.iter().find(|r| r.rmse > 0.0))
             .map(|r| [(r.samples as f64).log10(), r.rmse.log10()]);
         let x_end = (self.config.samples.max(2) as f64).log10();
-        Plot::new("race_error")
-            .width(size.x)
-            .height(size.y)
-            .legend(Legend::default())
-            .x_axis_label("N")
-            .y_axis_label("RMSE")
-            .x_axis_formatter(pow10_label)
-            .y_axis_formatter(pow10_label)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                if let Some([x0, y0]) = guide_from {
-                    for (name, k, style) in [
-                        ("N^-1/2", 0.5, LineStyle::dashed_loose()),
-                        ("N^-1", 1.0, LineStyle::dotted_loose()),
-                    ] {
+        ui.scope(|ui| {
+            Plot::new("race_error")
+                .width(size.x)
+                .height(size.y)
+                .legend(
+                    Legend::default()
+                        .text_style(egui::TextStyle::Small)
+                        .background_alpha(0.6),
+                )
+                .x_axis_label("N")
+                .y_axis_label("RMSE")
+                .x_axis_formatter(pow10_label)
+                .y_axis_formatter(pow10_label)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    if let Some([x0, y0]) = guide_from {
+                        for (name, k, style) in [
+                            ("N^-1/2", 0.5, LineStyle::dashed_loose()),
+                            ("N^-1", 1.0, LineStyle::dotted_loose()),
+                        ] {
+                            plot.line(
+                                Line::new(
+                                    name,
+                                    PlotPoints::from(vec![
+                                        [x0, y0],
+                                        [x_end, y0 - k * (x_end - x0)],
+                                    ]),
+                                )
+                                .color(Color32::GRAY)
+                                .style(style),
+                            );
+                        }
+                    }
+                    for (i, s) in self.studies.iter().enumerate() {
+                        let slope = s.slope.map_or_else(String::new, |k| {
+                            format!(" ({} {k:.2})", lang.tr("наклон", "slope"))
+                        });
+                        let pts = log_points(s.rows.iter().map(|r| (r.samples as f64, r.rmse)));
                         plot.line(
-                            Line::new(
-                                name,
-                                PlotPoints::from(vec![[x0, y0], [x_end, y0 - k * (x_end - x0)]]),
-                            )
-                            .color(Color32::GRAY)
-                            .style(style),
+                            Line::new(format!("{}{slope}", s.label()), PlotPoints::from(pts))
+                                .color(self.color(i))
+                                .style(style_of(s.points)),
                         );
                     }
-                }
-                for (i, s) in self.studies.iter().enumerate() {
-                    let slope = s.slope.map_or_else(String::new, |k| {
-                        format!(" ({} {k:.2})", lang.tr("наклон", "slope"))
-                    });
-                    let pts = log_points(s.rows.iter().map(|r| (r.samples as f64, r.rmse)));
-                    plot.line(
-                        Line::new(format!("{}{slope}", s.label()), PlotPoints::from(pts))
-                            .color(self.color(i))
-                            .style(style_of(s.points)),
-                    );
-                }
-            })
-            .response
-            .rect
+                });
+        })
+        .response
+        .rect
     }
 
     fn speed_chart(&self, ui: &mut egui::Ui, lang: Lang, size: egui::Vec2) -> egui::Rect {
-        Plot::new("race_speed")
-            .width(size.x)
-            .height(size.y)
-            .legend(Legend::default())
-            .x_axis_label(lang.tr("время счёта, с", "compute time, s"))
-            .y_axis_label("RMSE")
-            .x_axis_formatter(pow10_label)
-            .y_axis_formatter(pow10_label)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                for (i, s) in self.studies.iter().enumerate() {
-                    let t = study::cumulative_seconds(&s.rows);
-                    let pts = log_points(t.into_iter().zip(s.rows.iter().map(|r| r.rmse)));
-                    plot.line(
-                        Line::new(s.label(), PlotPoints::from(pts))
-                            .color(self.color(i))
-                            .style(style_of(s.points)),
-                    );
-                }
-            })
-            .response
-            .rect
+        ui.scope(|ui| {
+            Plot::new("race_speed")
+                .width(size.x)
+                .height(size.y)
+                .legend(
+                    Legend::default()
+                        .text_style(egui::TextStyle::Small)
+                        .background_alpha(0.6),
+                )
+                .x_axis_label(lang.tr("время счёта, с", "compute time, s"))
+                .y_axis_label("RMSE")
+                .x_axis_formatter(pow10_label)
+                .y_axis_formatter(pow10_label)
+                .allow_scroll(false)
+                .show(ui, |plot| {
+                    for (i, s) in self.studies.iter().enumerate() {
+                        let t = study::cumulative_seconds(&s.rows);
+                        let pts = log_points(t.into_iter().zip(s.rows.iter().map(|r| r.rmse)));
+                        plot.line(
+                            Line::new(s.label(), PlotPoints::from(pts))
+                                .color(self.color(i))
+                                .style(style_of(s.points)),
+                        );
+                    }
+                });
+        })
+        .response
+        .rect
     }
 
     fn table(&self, ui: &mut egui::Ui, lang: Lang) {
@@ -796,6 +832,7 @@ impl Lesson for EstimatorRace {
             self.start(ui.ctx());
         }
         let t_start = web_time::Instant::now();
+        self.pixels_per_point = ui.ctx().pixels_per_point();
         self.poll();
         if self.is_running() {
             if let Some(t) = self.last_frame {
