@@ -16,6 +16,7 @@ pub mod emitter;
 pub mod format;
 pub mod hemisphere;
 pub mod i18n;
+pub mod jobs;
 pub mod lessons;
 pub mod presets;
 pub mod probe;

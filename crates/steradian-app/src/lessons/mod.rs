@@ -14,6 +14,7 @@ pub mod failures;
 mod footprint;
 mod irradiance;
 mod plane_angle;
+mod race;
 mod rectangle_light;
 mod small_patch;
 mod solid_angle;
@@ -24,6 +25,9 @@ pub use failures::Failures;
 pub use footprint::Footprint;
 pub use irradiance::Irradiance;
 pub use plane_angle::PlaneAngle;
+pub use race::{
+    EstimatorRace, RaceConfig, Study as RaceStudy, start_at_launch as start_race_at_launch,
+};
 pub use rectangle_light::RectangleLight;
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
@@ -97,6 +101,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<Irradiance>::default(),
         Box::<ThetaPhi>::default(),
         Box::<RectangleLight>::default(),
+        Box::<EstimatorRace>::default(),
         Box::<Failures>::default(),
     ]
 }
