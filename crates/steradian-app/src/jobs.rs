@@ -1,5 +1,5 @@
-//! Background jobs: a set of the core's convergence studies ([`study::converge_job`]) run
-//! to the end without blocking a frame.
+//! Background jobs: a set of the core's convergence studies
+//! ([`study::converge_job_every`], N × 4 per level) run to the end without blocking a frame.
 //!
 //! On the desktop the studies run on worker threads (one per core; each worker takes the
 //! next study from a shared counter and runs it to the end, rows sent over a channel;
@@ -242,8 +242,16 @@ impl Drop for Race {
     }
 }
 
-fn build(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
-    study::converge_job(scene, spec)
+/// N grows fourfold from one level to the next in a race: enough points for the log-log
+/// charts, and the levels below N = 10⁶ add a third to the work instead of doubling it.
+pub const LEVEL_FACTOR: u64 = 4;
+
+/// The study a race runs for `spec` ([`study::converge_job_every`] with [`LEVEL_FACTOR`]).
+///
+/// # Errors
+/// The core's error for a bad spec.
+pub fn build(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
+    study::converge_job_every(scene, spec, LEVEL_FACTOR)
 }
 
 fn sliced(scene: &Scene, specs: &[Spec], slice: Duration) -> Sliced {
@@ -473,7 +481,7 @@ mod tests {
         let sliced = collect(Mode::Slices(Duration::from_micros(200)));
         assert_eq!(threaded, sliced, "same rows, timing aside");
         for (spec, rows) in specs().iter().zip(&threaded) {
-            let mut job = study::converge_job(&scene(), spec).expect("a job");
+            let mut job = build(&scene(), spec).expect("a job");
             job.step(u64::MAX).expect("runs");
             let direct: Vec<Row> = job
                 .rows()

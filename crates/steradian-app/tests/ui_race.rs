@@ -92,7 +92,7 @@ fn a_small_race_shows_the_cores_numbers_for_the_same_seed() {
             ..s.spec
         };
         assert_eq!(s.spec, spec, "the race ran the configured spec");
-        let mut job = study::converge_job(&scene, &spec).unwrap();
+        let mut job = steradian_app::jobs::build(&scene, &spec).unwrap();
         job.step(u64::MAX).unwrap();
         assert_eq!(
             timeless(&s.rows),
@@ -146,7 +146,7 @@ fn threaded_and_sliced_races_give_the_same_rows() {
             .iter()
             .map(|s| timeless(&s.rows))
             .collect();
-        assert!(rows.iter().all(|r| r.len() == 13), "N = 1 … 4096");
+        assert!(rows.iter().all(|r| r.len() == 7), "N = 1, 4, 16, …, 4096");
         results.push(rows);
     }
     assert_eq!(results[0], results[1], "bit-identical rows, timing aside");

@@ -92,6 +92,29 @@ pub struct Spec {
 /// # Errors
 /// Not applicable estimators, bad `samples`/`runs`, a point set that cannot hold N.
 pub fn converge_job(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
+    converge_job_every(scene, spec, 2)
+}
+
+/// [`converge_job`] with N multiplied by `factor` from one level to the next (2: the
+/// doubling of `converge`; 4: half as many levels, and the levels' total work drops from
+/// about 2·N to about 4/3·N samples per run, N = `spec.samples`). The last level is
+/// `spec.samples` itself.
+///
+/// ```
+/// use steradian::estimate::study::{Spec, converge_job_every, point_set};
+/// use steradian::estimate::estimators::EstimatorKind;
+/// let spec = Spec { estimator: EstimatorKind::Area, points: point_set("random")?,
+///                   samples: 1000, runs: 2, seed: 1 };
+/// let mut job = converge_job_every(&steradian::scene::Scene::unit_square(), &spec, 4)?;
+/// while !job.is_done() { job.step(1 << 20)?; }
+/// let n: Vec<u64> = job.rows().iter().map(|r| r.samples).collect();
+/// assert_eq!(n, [1, 4, 16, 64, 256, 1000]);
+/// # Ok::<(), steradian::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`converge_job`]; `factor` below 2 is an error naming `factor`.
+pub fn converge_job_every(scene: &Scene, spec: &Spec, factor: u64) -> Result<ConvergeJob> {
     let Spec {
         estimator: kind,
         points,
@@ -99,6 +122,12 @@ pub fn converge_job(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
         runs,
         seed,
     } = *spec;
+    if factor < 2 {
+        return Err(Error::invalid(
+            "factor",
+            format!("must be >= 2 (got {factor})"),
+        ));
+    }
     if samples < kind.min_samples() {
         return Err(Error::invalid(
             "--samples",
@@ -113,9 +142,24 @@ pub fn converge_job(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
     ConvergeJob::new(
         work(scene, kind, points, seed)?,
         reference(scene)?,
-        levels(kind.min_samples(), samples),
+        levels_by(kind.min_samples(), samples, factor),
         runs,
     )
+}
+
+/// N from `min` up to `max`, multiplied by `factor` each time; `max` ends the list.
+fn levels_by(min: u64, max: u64, factor: u64) -> Vec<u64> {
+    if factor == 2 {
+        return levels(min, max);
+    }
+    let mut v = Vec::new();
+    let mut n = min.max(1);
+    while n < max {
+        v.push(n);
+        n = n.saturating_mul(factor);
+    }
+    v.push(max.max(min.max(1)));
+    v
 }
 
 fn check_points(kind: EstimatorKind, points: PointSet, samples: u64) -> Result<()> {
