@@ -124,38 +124,63 @@ pub fn triangle(p: DVec3, t: &Triangle) -> Result<f64> {
     triangle_signed(p, t).map(f64::abs)
 }
 
-/// Van Oosterom–Strackee terms of the triangle (F, vᵢ, vᵢ₊₁) seen from P, where F is the
-/// foot of the perpendicular from P and a = F − P = −h n is given directly: N = a·(b×e),
-/// e = vᵢ₊₁ − vᵢ the exact edge, D as in [`vos_terms`]. Rescaled like [`vos_terms`].
+/// Unsigned solid angle of the triangle (F, vᵢ, vⱼ) seen from P = F + h n, where F is
+/// the foot of the perpendicular from P on the polygon's plane and xᵢ = vᵢ − F,
+/// xⱼ = vⱼ − F lie in that plane. Van Oosterom–Strackee with a = F − P = −h n,
+/// b = xᵢ − a, c = xⱼ − a, and the common factor |h| taken out of N and D:
+///
+/// Ω = 2 atan2(|n·(xᵢ × xⱼ)|, |b||c| + xᵢ·xⱼ + h² + |h|(|b| + |c|)).
+///
+/// When xᵢ·xⱼ < 0 the cancelling pair is rewritten without cancellation,
+/// |b||c| + xᵢ·xⱼ = (|xᵢ × xⱼ|² + h²(|xᵢ|² + |xⱼ|² + h²)) / (|b||c| − xᵢ·xⱼ),
+/// so that every term of the denominator is ≥ 0: each piece is in [0, π] however
+/// small h is (as h → 0 it tends to the plane angle of the piece at F), and pieces
+/// that tile the polygon add up to at most 2π up to rounding.
 #[inline]
-fn vos_terms_apex(a: DVec3, p: DVec3, vi: DVec3, vj: DVec3) -> (f64, f64) {
-    let (b, c) = (vi - p, vj - p);
-    let (la, lb, lc) = (a.length(), b.length(), c.length());
-    let m = la.max(lb).max(lc);
-    if m > 1e-60 && m < 1e60 {
-        let n = a.dot(b.cross(vj - vi));
-        let d = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-        (n, d)
+fn foot_piece(xi: DVec3, xj: DVec3, h: f64, n: DVec3) -> f64 {
+    // Ω is homogeneous of degree 0: scale the three lengths into [1, 2) when a
+    // square or a fourth power could overflow or underflow.
+    let m = xi.abs().max(xj.abs()).max_element().max(h.abs());
+    let (xi, xj, h) = if m > 1e-60 && m < 1e60 {
+        (xi, xj, h)
     } else {
-        // With F − P as the first vector, edges (vᵢ − F, vᵢ₊₁ − F) = (b − a, c − a).
-        vos_terms_scaled(a, b, c, b - a, c - a)
-    }
+        let f = pow2_scale(m);
+        (xi * f, xj * f, h * f)
+    };
+    let cr = xi.cross(xj);
+    let num = n.dot(cr).abs();
+    let h2 = h * h;
+    let (li2, lj2) = (xi.length_squared(), xj.length_squared());
+    let (lb, lc) = ((li2 + h2).sqrt(), (lj2 + h2).sqrt());
+    let dot = xi.dot(xj);
+    let pair = if dot < 0.0 {
+        (cr.length_squared() + h2 * (li2 + lj2 + h2)) / (lb * lc - dot)
+    } else {
+        lb * lc + dot
+    };
+    let den = pair + h2 + h.abs() * (lb + lc);
+    2.0 * num.atan2(den)
 }
 
 /// Signed solid angle of a convex planar polygon with unit normal `n` (the right-hand
 /// normal of the vertex order), given by its vertices.
 ///
-/// * When the foot F = P − h n of the perpendicular (h = (P − v₀)·n) lies strictly
-///   inside the polygon, the sum runs over the fan (F, vᵢ, vᵢ₊₁) about F: every piece has
-///   the sign of the whole, none has P near one of its edges unless P is near an edge
-///   of the polygon itself, and the pieces add up to ±2π as P approaches the plane. (A
-///   fan from a vertex would put P over a diagonal, e.g. above the centre of a
-///   rectangle, where the VOS denominator D of both halves is O(h) formed from O(1)
-///   terms: 1e−8 above the centre of a rectangle it loses 8 digits.)
+/// Every fan triangle of a convex polygon has the orientation of `n`, so every piece
+/// has the sign of −h exactly, h = (P − v₀)·n; the pieces are summed unsigned and the
+/// sign of −h is imposed (near an edge the computed sign of a piece's numerator is
+/// rounding noise).
+/// * When the foot F = P − h n of the perpendicular lies strictly inside the polygon,
+///   the fan (F, vᵢ, vᵢ₊₁) about F ([`foot_piece`], each piece in [0, π], no
+///   cancellation however close P is to the plane). The exact value is below 2π; the
+///   sum is clamped to 2π against rounding. (A fan from a vertex would put P over a
+///   diagonal, e.g. above the centre of a rectangle, where the VOS denominators of
+///   both halves are O(h) formed from O(1) terms: within rounding of the plane each
+///   half could come out as anything in [0, 2π] and their sum as 3π or 4π.)
 /// * Otherwise the fan (v₀, vᵢ, vᵢ₊₁) from vertex 0: its diagonals lie inside the
-///   polygon, away from F, and all pieces have the same sign for a convex polygon.
-///
-/// Each piece is in (−2π, 2π), so there is no cancellation in the sum.
+///   polygon, away from F. With F on or outside the boundary the polygon lies in a
+///   half-plane whose edge passes through or beyond F, so the exact Ω is at most π;
+///   the sum is clamped to π (rounding can only exceed it when P is within rounding of
+///   an edge line and of the plane, where Ω itself is ill-conditioned).
 fn fan_signed(p: DVec3, v: &[DVec3], n: DVec3) -> Result<f64> {
     let k = v.len();
     let h = (p - v[0]).dot(n);
@@ -164,34 +189,36 @@ fn fan_signed(p: DVec3, v: &[DVec3], n: DVec3) -> Result<f64> {
         let (a, b) = (v[i], v[(i + 1) % k]);
         (b - a).cross(foot - a).dot(n) > 0.0
     });
-    if strictly_inside {
+    if strictly_inside && h.is_finite() {
         if h == 0.0 {
             return Err(on_shape());
         }
-        let a = -h * n;
-        // Every piece has the sign of −h exactly (N = −h·((vᵢ − F)×e)·n and F is inside);
-        // near an edge N is tiny and its computed sign is noise, so impose it.
-        let sign = -h.signum();
-        let mut sum = 0.0;
-        for i in 0..k {
-            let (num, den) = vos_terms_apex(a, p, v[i], v[(i + 1) % k]);
-            sum += 2.0 * num.abs().atan2(den);
-        }
-        // |Ω| ≤ 2π; a larger sum means P is within rounding of an edge, where the
-        // denominators of the pieces lose their sign: use the vertex fan instead.
-        if sum <= TAU {
-            return finite_result("solid angle", sign * sum);
-        }
+        // In-plane vectors from the foot, with any out-of-plane rounding removed.
+        let x: Vec<DVec3> = v
+            .iter()
+            .map(|&vi| {
+                let d = vi - foot;
+                d - d.dot(n) * n
+            })
+            .collect();
+        let sum: f64 = (0..k).map(|i| foot_piece(x[i], x[(i + 1) % k], h, n)).sum();
+        return finite_result("solid angle", -h.signum() * sum.min(TAU));
     }
-    let mut sum = 0.0;
+    let (mut sum, mut signed) = (0.0, 0.0);
     for i in 1..k - 1 {
-        sum += vos_piece(p, v[0], v[i], v[i + 1])?;
+        let w = vos_piece(p, v[0], v[i], v[i + 1])?;
+        sum += w.abs();
+        signed += w;
     }
-    if sum.abs() > TAU {
-        // P is within rounding of the boundary: the solid angle is not defined there.
-        return Err(on_shape());
-    }
-    finite_result("solid angle", sum)
+    // h overflows only for P ~1e308 away, where the pieces' own signs are reliable.
+    let sign = if !h.is_finite() {
+        f64::signum(signed)
+    } else if h == 0.0 {
+        0.0
+    } else {
+        -h.signum()
+    };
+    finite_result("solid angle", sign * sum.min(std::f64::consts::PI))
 }
 
 /// Signed solid angle of a planar convex polygon, in (−2π, 2π) steradians; positive

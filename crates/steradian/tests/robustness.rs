@@ -209,3 +209,166 @@ fn radiance_beyond_1e300_is_refused_so_estimator_weights_cannot_overflow() {
     let e = Sky::new(SkyModel::Uniform, f64::MAX).unwrap_err();
     assert!(e.to_string().starts_with("radiance: too large"), "{e}");
 }
+
+/// Solid angle of the rectangle [x₀, x₁] × [y₀, y₁] in the plane z = 0 seen from
+/// (0, 0, h), h > 0: the signed sum over its corners of the corner-rectangle form
+/// Ω(x, y) = atan(xy / (h √(x² + y² + h²))) (a closed form independent of the fan).
+fn rectangle_from_corners(x0: f64, x1: f64, y0: f64, y1: f64, h: f64) -> f64 {
+    let g = |x: f64, y: f64| (x * y).atan2(h * (x * x + y * y + h * h).sqrt());
+    g(x1, y1) - g(x0, y1) - g(x1, y0) + g(x0, y0)
+}
+
+#[test]
+fn solid_angle_within_rounding_of_the_plane_is_two_pi_inside_and_zero_outside() {
+    use steradian::sampling::polygon::SolidAnglePolygon;
+    use steradian::sampling::spherical_rectangle::SphericalRectangle;
+    // Finding 15: P within rounding of the plane, over the diagonal of the vertex fan
+    // (the centre line of the unit square), gave 3π and 4π. Heights down to the
+    // smallest subnormal; lateral positions over the diagonal, inside, and outside.
+    let corner = DVec3::ZERO;
+    let rect = Rectangle::new(corner, [DVec3::X, DVec3::Y]).unwrap();
+    let poly = Polygon::new(rect.vertices().to_vec()).unwrap();
+    let mut checked = 0;
+    for k in [1, 8, 20, 27, 40, 52, 60, 100, 300, 600, 1000, 1074] {
+        // 2^−1074 is the smallest subnormal (powi would underflow on the way).
+        let h = if k == 1074 { 5e-324 } else { 2f64.powi(-k) };
+        for (x, y) in [
+            (0.5, 0.5),
+            (0.25, 0.25),
+            (0.75, 0.25),
+            (0.3, 0.7),
+            (1e-3, 1e-3),
+            (1.5, 0.5),
+            (-0.25, 2.0),
+        ] {
+            for side in [1.0, -1.0] {
+                let p = DVec3::new(x, y, side * h);
+                let want = rectangle_from_corners(-x, 1.0 - x, -y, 1.0 - y, h);
+                let signed_want = -side * want;
+                let w =
+                    solid_angle::polygon_signed(p, &poly).unwrap_or_else(|e| panic!("{p:?}: {e}"));
+                let r = solid_angle::rectangle_signed(p, &rect).unwrap();
+                for (name, got) in [("polygon", w), ("rectangle", r)] {
+                    assert!(
+                        (got - signed_want).abs() <= 1e-13,
+                        "{name} at ({x}, {y}, {}): {got} vs {signed_want}",
+                        side * h
+                    );
+                    assert!(got.abs() <= TAU, "{name}: |Ω| = {got} > 2π");
+                }
+                if let Ok(s) = SphericalRectangle::new(p, &rect) {
+                    let w = s.solid_angle();
+                    assert!(
+                        (w - want).abs() <= 1e-13,
+                        "spherical rectangle at ({x}, {y}, {h}): {w} vs {want}"
+                    );
+                    for u in [[0.0, 0.0], [0.5, 0.5], [0.999, 0.001], [0.3, 1.0]] {
+                        let d = s.sample(u).dir;
+                        assert!(
+                            (d.length() - 1.0).abs() < 1e-14,
+                            "unit spherical-rectangle sample"
+                        );
+                    }
+                }
+                let inside = x > 0.0 && x < 1.0 && y > 0.0 && y < 1.0;
+                assert!(
+                    !inside || k > 300 || SolidAnglePolygon::new(p, &poly).is_ok(),
+                    "the polygon sampler accepts ({x}, {y}, {h})"
+                );
+                if let Ok(s) = SolidAnglePolygon::new(p, &poly) {
+                    let w = s.solid_angle();
+                    assert!(
+                        (w - want).abs() <= 1e-13,
+                        "polygon sampler at ({x}, {y}, {h}): {w} vs {want}"
+                    );
+                    for u in [[0.0, 0.0], [0.5, 0.5], [0.999, 0.001], [0.3, 1.0]] {
+                        let d = s.sample(u).dir;
+                        assert!(
+                            (d.length() - 1.0).abs() < 1e-14,
+                            "unit polygon sample at ({x}, {y}, {h}) u {u:?}, length {}",
+                            d.length()
+                        );
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 12 * 7 * 2, "every case ran");
+    // Exactly in the plane: inside is on the shape (a typed error), outside is 0.
+    let e = solid_angle::polygon(DVec3::new(0.5, 0.5, 0.0), &poly).unwrap_err();
+    assert_eq!(e.field(), "point", "{e}");
+    assert_eq!(
+        solid_angle::polygon(DVec3::new(1.5, 0.5, 0.0), &poly).unwrap(),
+        0.0,
+        "in the plane outside"
+    );
+}
+
+#[test]
+fn polygon_sampler_directions_are_unit_for_a_point_within_rounding_of_the_plane() {
+    use steradian::sampling::polygon::SolidAnglePolygon;
+    // Finding 14: a regular heptagon seen from its centre, within rounding of its plane;
+    // the sample at u → (1, 1) had length 1 − 9e-9 (the spherical-triangle map's arc
+    // direction, one Gram–Schmidt pass from a vector nearly parallel to B).
+    let v = vec![
+        DVec3::new(1.0, 0.5, 0.5),
+        DVec3::new(
+            0.811_744_900_929_366_8,
+            0.843_060_837_675_420_8,
+            0.687_414_989_789_978_8,
+        ),
+        DVec3::new(
+            0.388_739_533_021_842_83,
+            0.927_789_867_415_478_5,
+            0.733_702_669_699_021,
+        ),
+        DVec3::new(
+            0.049_515_566_048_790_48,
+            0.690_384_401_668_680_4,
+            0.604_007_472_659_020_4,
+        ),
+        DVec3::new(
+            0.049_515_566_048_790_43,
+            0.309_615_598_331_319_7,
+            0.395_992_527_340_979_6,
+        ),
+        DVec3::new(
+            0.388_739_533_021_842_7,
+            0.072_210_132_584_521_41,
+            0.266_297_330_300_979,
+        ),
+        DVec3::new(
+            0.811_744_900_929_366_7,
+            0.156_939_162_324_579_1,
+            0.312_585_010_210_021_16,
+        ),
+    ];
+    let poly = Polygon::new(v).unwrap();
+    let p = DVec3::splat(0.5);
+    // In the plane up to rounding, over the interior: Ω = 2π − O(h) (the hemisphere).
+    let w = solid_angle::polygon(p, &poly).unwrap();
+    assert!((w - TAU).abs() < 1e-9, "Ω = {w}");
+    let s = SolidAnglePolygon::new(p, &poly).unwrap();
+    assert!(
+        (s.solid_angle() - w).abs() <= 1e-15,
+        "sampler Ω {}",
+        s.solid_angle()
+    );
+    let top = 1.0 - f64::EPSILON / 2.0;
+    for u in [
+        [top, top],
+        [0.0, 0.0],
+        [0.5, top],
+        [top, 0.5],
+        [0.123, 0.987],
+    ] {
+        for d in [s.sample(u).dir, s.sample_arvo(u).dir] {
+            assert!(
+                (d.length() - 1.0).abs() < 1e-14,
+                "length {} at {u:?}",
+                d.length()
+            );
+        }
+    }
+}

@@ -28,10 +28,16 @@ pub struct SolidAnglePolygon {
 
 impl SolidAnglePolygon {
     /// The fan of spherical triangles of `poly` seen from `p` (fan triangles of zero
-    /// area, from collinear vertices, are left out).
+    /// area, from collinear vertices, are left out): from vertex 0, or about the foot of
+    /// the perpendicular from P when P lies over a diagonal of that fan within rounding
+    /// of the plane. Ω is [`crate::solid_angle::polygon`]'s, in (0, 2π]; the fan's
+    /// triangles must add up to it within 1e-6 relative.
     ///
     /// # Errors
-    /// `point: must be finite`; `point: in the plane of the polygon (zero solid angle)`.
+    /// `point: must be finite`; `point: in the plane of the polygon (zero solid angle)`
+    /// (on the shape, or in its plane outside it); `point: too close to the plane of the
+    /// polygon to sample its solid angle` when neither fan reproduces Ω (P within
+    /// rounding of the plane and of an edge or diagonal).
     ///
     /// ```
     /// use steradian::{geometry::Polygon, sampling::polygon::SolidAnglePolygon, DVec3};
@@ -44,42 +50,75 @@ impl SolidAnglePolygon {
     /// ```
     pub fn new(p: DVec3, poly: &Polygon) -> Result<Self> {
         finite_vec("point", p)?;
+        let in_plane = || Error::invalid("point", "in the plane of the polygon (zero solid angle)");
+        // The reference Ω: `solid_angle::polygon`, in [0, 2π] for every P off the shape.
+        let total = crate::solid_angle::polygon(p, poly).map_err(|_| in_plane())?;
+        if !(total > 0.0 && total.is_finite()) {
+            return Err(in_plane());
+        }
         let v = poly.vertices();
-        let mut triangles = Vec::new();
-        for k in 1..v.len() - 1 {
-            let Ok(t) = Triangle::new([v[0], v[k], v[k + 1]]) else {
+        let n = poly.normal();
+        let h = (p - v[0]).dot(n);
+        let foot = p - h * n;
+        // P lies |h| above the apex F of every foot-fan triangle: below 1e-150 of the
+        // polygon's size the unit vectors of the spherical-triangle map underflow.
+        let foot_fan = h.abs() > 1e-150 * crate::math::scale_of(&[v[0] - foot, v[1] - foot]);
+        // The fan from vertex 0, else (P over one of its diagonals, within rounding of the
+        // plane, where its pieces lose their digits) the fan about the foot of P.
+        let fans = [
+            (
+                v[0],
+                (1..v.len() - 1)
+                    .map(|k| [v[k], v[k + 1]])
+                    .collect::<Vec<_>>(),
+            ),
+            (
+                foot,
+                (0..v.len()).map(|k| [v[k], v[(k + 1) % v.len()]]).collect(),
+            ),
+        ];
+        for (i, (apex, edges)) in fans.into_iter().enumerate() {
+            if i == 1 && !foot_fan {
+                break;
+            }
+            let mut triangles = Vec::with_capacity(edges.len());
+            for [a, b] in edges {
+                let Ok(t) = Triangle::new([apex, a, b]) else {
+                    continue;
+                };
+                if let Ok(st) = SphericalTriangle::new(p, &t) {
+                    triangles.push(st);
+                }
+            }
+            let sum: f64 = triangles.iter().map(SphericalTriangle::solid_angle).sum();
+            // The fan must reproduce the reference Ω (to 1e-6 relative) or it is not used.
+            if triangles.is_empty() || !((sum - total).abs() <= 1e-6 * total) {
                 continue;
-            };
-            triangles.push(SphericalTriangle::new(p, &t).map_err(|_| {
-                Error::invalid("point", "in the plane of the polygon (zero solid angle)")
-            })?);
+            }
+            let mut acc = 0.0;
+            let mut cdf: Vec<f64> = triangles
+                .iter()
+                .map(|t| {
+                    acc += t.solid_angle();
+                    acc / sum
+                })
+                .collect();
+            if let Some(last) = cdf.last_mut() {
+                *last = 1.0;
+            }
+            return Ok(Self {
+                triangles,
+                cdf,
+                solid_angle: total,
+            });
         }
-        let total: f64 = triangles.iter().map(SphericalTriangle::solid_angle).sum();
-        if triangles.is_empty() || !(total > 0.0) {
-            return Err(Error::invalid(
-                "point",
-                "in the plane of the polygon (zero solid angle)",
-            ));
-        }
-        let mut acc = 0.0;
-        let mut cdf: Vec<f64> = triangles
-            .iter()
-            .map(|t| {
-                acc += t.solid_angle();
-                acc / total
-            })
-            .collect();
-        if let Some(last) = cdf.last_mut() {
-            *last = 1.0;
-        }
-        Ok(Self {
-            triangles,
-            cdf,
-            solid_angle: total,
-        })
+        Err(Error::invalid(
+            "point",
+            "too close to the plane of the polygon to sample its solid angle",
+        ))
     }
 
-    /// The solid angle Ω, the sum over the fan.
+    /// The solid angle Ω ([`crate::solid_angle::polygon`]).
     #[must_use]
     pub fn solid_angle(&self) -> f64 {
         self.solid_angle

@@ -11,11 +11,12 @@
 //! Robustness beyond the paper (and pbrt-v4, which falls back to area sampling below
 //! Ω = 1e-3 sr and so biases thin lights): the corner angles are taken with atan2
 //! ([`angle_between`]), never acos, and the solid angle Ω — used both for the pdf and
-//! as the span of the sub-rectangle angle — is Van Oosterom–Strackee's of the two
-//! halves, accurate for tiny and thin rectangles; x_u and y_v are clamped to the
+//! as the span of the sub-rectangle angle — is [`crate::solid_angle::rectangle`]'s
+//! (Van Oosterom–Strackee over a fan about the foot of P), accurate for tiny and thin
+//! rectangles and in [0, 2π] even for P within rounding of the rectangle's plane; x_u and y_v are clamped to the
 //! rectangle so that no sample leaves it and none is a NaN.
 
-use super::{DirectionSample, triangle_solid_angle};
+use super::DirectionSample;
 use crate::error::{Error, Result, finite_vec};
 use crate::geometry::Rectangle;
 use crate::math::{angle_between, safe_sqrt};
@@ -77,7 +78,10 @@ impl SphericalRectangle {
         let v01 = DVec3::new(x0, y1, z0);
         let v10 = DVec3::new(x1, y0, z0);
         let v11 = DVec3::new(x1, y1, z0);
-        let omega = triangle_solid_angle(v00, v10, v11) + triangle_solid_angle(v00, v11, v01);
+        // Ω from the polygon fan of `solid_angle` (about the foot of P when it falls
+        // inside): the two halves split at a diagonal would each lose all digits for P
+        // within rounding of the plane above that diagonal (up to 3π in sum).
+        let omega = crate::solid_angle::rectangle(p, rect).unwrap_or(0.0);
         if !(omega > 0.0 && omega.is_finite() && z0 < 0.0) {
             return Err(Error::invalid(
                 "point",

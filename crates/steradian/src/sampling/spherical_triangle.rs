@@ -164,7 +164,12 @@ impl SphericalTriangle {
     /// The point at 1 − cosθ = u₁(1 − C′·B) on the arc from B towards C′ = B + d.
     fn along_arc(&self, d: DVec3, u1: f64) -> DVec3 {
         let q = 0.5 * d.length_squared(); // 1 − C′·B
-        let w = (d - d.dot(self.b) * self.b).normalize_or_zero();
+        // Gram–Schmidt twice: when C′ is nearly opposite B (a triangle seen from within
+        // rounding of its plane spans nearly a half great circle) d is nearly parallel
+        // to B, one pass leaves w tilted towards B by ~ε|d|/|d⊥| and the direction
+        // short by as much as 1e-8.
+        let w = d - d.dot(self.b) * self.b;
+        let w = (w - w.dot(self.b) * self.b).normalize_or_zero();
         let omz = u1 * q;
         let sin_t = safe_sqrt(omz * (2.0 - omz));
         (1.0 - omz) * self.b + sin_t * w
@@ -187,7 +192,9 @@ impl SphericalTriangle {
         let q = q.clamp(-1.0, 1.0);
         let c_hat = q * self.a + safe_sqrt(1.0 - q * q) * self.c_perp;
         let z = 1.0 - u[1] * (1.0 - c_hat.dot(self.b));
-        let w = (c_hat - c_hat.dot(self.b) * self.b).normalize_or_zero();
+        // Twice, as in `along_arc`: C′ nearly opposite B leaves one pass tilted.
+        let w = c_hat - c_hat.dot(self.b) * self.b;
+        let w = (w - w.dot(self.b) * self.b).normalize_or_zero();
         let dir = z * self.b + safe_sqrt(1.0 - z * z) * w;
         DirectionSample {
             dir: if dir.is_finite() { dir } else { self.b },

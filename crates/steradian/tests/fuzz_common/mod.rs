@@ -503,8 +503,12 @@ fn check_area_sample(what: &str, s: &area::AreaSample, p: DVec3) {
     unit_dir(what, s.normal);
     fin(what, s.pdf);
     assert!(s.pdf > 0.0, "{what}: area pdf {} not positive", s.pdf);
-    check_pdf(what, s.solid_angle_pdf(p));
-    fin(what, s.geometry_term(p, DVec3::Z));
+    // The conversions are infallible and take a finite receiver point (their domain);
+    // a NaN point gives a NaN by IEEE propagation, not a finding.
+    if p.is_finite() {
+        check_pdf(what, s.solid_angle_pdf(p));
+        fin(what, s.geometry_term(p, DVec3::Z));
+    }
 }
 
 /// The `sampling` target, part 1: warps and shape samplers.
