@@ -330,7 +330,11 @@ fn clip_edges(
 ///
 /// Intersection points are x = vᵢ + t(vⱼ − vᵢ) with t = hᵢ/(hᵢ − hⱼ), where hᵢ, hⱼ are the
 /// heights above the tangent plane of opposite signs (the denominator never cancels),
-/// interpolated from the nearer end. A convex n-gon gives at most n + 1 vertices; an
+/// interpolated from the nearer end. In exact arithmetic a convex n-gon crosses the
+/// plane at most twice and gives at most n + 1 vertices; in floating point the heights
+/// of vertices within rounding of the horizon may alternate in sign, and the result
+/// then has up to 2n vertices (each input vertex kept, plus one crossing per edge; the
+/// extra vertices lie on the horizon to rounding and add nothing to the integrals). An
 /// empty vector means the polygon lies wholly below the horizon. Vertices exactly on
 /// the horizon count as above.
 ///
