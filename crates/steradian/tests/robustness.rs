@@ -372,3 +372,36 @@ fn polygon_sampler_directions_are_unit_for_a_point_within_rounding_of_the_plane(
         }
     }
 }
+
+#[test]
+fn spherical_triangle_at_a_subnormal_distance_from_a_vertex_is_refused() {
+    use steradian::sampling::spherical_triangle::SphericalTriangle;
+    // Finding 17 (10⁶-case run): P within 1e-323 of a vertex; the map's unit
+    // difference divided by |a||b|(|a| + |b|) = 0 and sampled NaN directions.
+    let tri = Triangle::new([
+        DVec3::new(-1e-323, -1.383_475_929_991_032_6, -0.0),
+        DVec3::new(-4.791_227_147_536_234e-308, -1e-323, -0.0),
+        DVec3::new(-1e-323, -1e-323, -2.153_289_037_672_961),
+    ])
+    .unwrap();
+    let p = DVec3::new(0.0, -1.383_475_929_991_032_6, 0.0);
+    let e = SphericalTriangle::new(p, &tri).unwrap_err();
+    assert_eq!(e.to_string(), "point: at a vertex of the triangle", "{e}");
+    // 1e-100 above the right-angle vertex of a unit right triangle: accepted, and Ω is
+    // the plane angle there, π/2, up to O(1e-100).
+    let t = Triangle::new([DVec3::ZERO, DVec3::X, DVec3::Y]).unwrap();
+    let s = SphericalTriangle::new(DVec3::Z * 1e-100, &t).unwrap();
+    assert!(
+        (s.solid_angle() - PI / 2.0).abs() < 1e-15,
+        "Ω {}",
+        s.solid_angle()
+    );
+    for u in [[0.0, 0.0], [0.5, 0.5], [1.0 - f64::EPSILON / 2.0, 0.999]] {
+        for d in [s.sample(u).dir, s.sample_arvo(u).dir] {
+            assert!(
+                (d.length() - 1.0).abs() < 1e-14,
+                "unit sample at {u:?}: {d}"
+            );
+        }
+    }
+}

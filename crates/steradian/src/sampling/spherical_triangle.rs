@@ -54,7 +54,9 @@ impl SphericalTriangle {
     /// The spherical triangle of `tri` seen from `p`.
     ///
     /// # Errors
-    /// `point: must be finite`; `point: in the plane of the triangle (zero solid angle)`.
+    /// `point: must be finite`; `point: in the plane of the triangle (zero solid angle)`;
+    /// `point: at a vertex of the triangle` when P is within 1e-150 of the triangle's
+    /// size from a vertex (the unit vectors of the map would underflow).
     ///
     /// ```
     /// use steradian::{geometry::Triangle, sampling::spherical_triangle::SphericalTriangle, DVec3};
@@ -92,7 +94,11 @@ impl SphericalTriangle {
         }
         // Unit vertex directions without underflow: P may sit within rounding of a
         // vertex, where |a|² underflows although a ≠ 0.
-        let (Ok(ua), Ok(ub), Ok(uc)) = (unit("point", a), unit("point", b), unit("point", c))
+        // Within 1e-150 of the triangle's size the products of lengths in
+        // `unit_difference` underflow (|a||b|(|a| + |b|) = 0 for |a| ~ 5e-324).
+        let near = a.length().min(b.length()).min(c.length()) < 1e-150;
+        let (false, Ok(ua), Ok(ub), Ok(uc)) =
+            (near, unit("point", a), unit("point", b), unit("point", c))
         else {
             return Err(Error::invalid("point", "at a vertex of the triangle"));
         };

@@ -420,6 +420,19 @@ pub fn geometry(t: &mut Tape) {
                 }
                 let (a, b, c) = (t.f(), t.f(), t.f());
                 ok("small_patch_approx", patch::small_patch_approx(a, b, c));
+                ok("footprint_area", patch::footprint_area(a, b, c));
+                if let Some(s) = ok("area_on_sphere", solid_angle::area_on_sphere(a, b)) {
+                    assert!(s >= 0.0, "area_on_sphere {s} < 0");
+                }
+                if let Some(w) = ok(
+                    "from_area_on_sphere",
+                    solid_angle::from_area_on_sphere(a, b),
+                ) {
+                    within("from_area_on_sphere", w, 0.0, 2.0 * TAU);
+                }
+                if a.is_finite() {
+                    fin("fraction_of_sphere", solid_angle::fraction_of_sphere(a));
+                }
                 for p in [patch::square_patch(a, b, c), patch::disk_patch(a, b, c)]
                     .into_iter()
                     .flatten()
