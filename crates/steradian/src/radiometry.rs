@@ -531,6 +531,9 @@ fn arc_integral(
 /// whole visible disk the contour integral is 2π[α − β·(−ρ)/(A + S)]/S, S = √((A−ρ)(A+ρ)).
 ///
 /// * Coaxial parallel disk at height h: E = πLR²/(h² + R²).
+/// * Lengths are rescaled by a power of two first (E is scale-free), so a tiny or far
+///   disk keeps its relative accuracy down to E ~ 1e-300 (no false 0), and a huge near
+///   one tends to πL from below.
 /// * `two_sided = false`: emits toward `normal` only; E = 0 when P is on the back side.
 /// * P in the disk's plane: E = 0.
 ///
@@ -550,8 +553,22 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
     let radiance = check_radiance(radiance)?;
     let n = r.normal();
     let m = d.normal();
-    let rr = d.radius();
-    let dv = d.center() - r.point();
+    // E depends only on ratios of lengths: bring them near 1 by a power of two, so
+    // that (A − ρ)(A + ρ) ~ length⁴ neither overflows (a disk 1e140 away, or of radius
+    // 1e100) nor underflows (which turned E into a wrong 0).
+    let (dv, rr) = {
+        let dv = d.center() - r.point();
+        let rr = d.radius();
+        let scale = dv.abs().max_element().max(rr);
+        if scale > 1e-60 && scale < 1e60 {
+            (dv, rr)
+        } else {
+            // scale ∈ [1e-300, 1e308] here, so the exponent is in [−997, 1024).
+            #[allow(clippy::cast_possible_truncation)]
+            let f = 2f64.powi(-(scale.log2().floor() as i32));
+            (dv * f, rr * f)
+        }
+    };
     let ell = m.dot(dv);
     if ell == 0.0 || (!two_sided && ell >= 0.0) {
         return Ok(0.0);
@@ -625,7 +642,8 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
 ///
 /// With d the distance from P to the centre, H = d/R, θ the angle between n and the
 /// direction to the centre and h = d cosθ the height of the centre over the tangent plane:
-/// * h ≥ R (wholly above): F = cosθ/H².
+/// * h ≥ R (wholly above): F = cosθ/H². At h = R exactly the cone of the sphere just
+///   touches the horizon: F = R³/d³, continuous with the partly-hidden branch below.
 /// * h ≤ −R (wholly below): F = 0.
 /// * otherwise F = ½ − asin(x/(H sinθ))/π + [cosθ·acos(−x cotθ) − x·q]/(πH²) with
 ///   x = √(H² − 1) = √((d − R)(d + R))/R and q = √(1 − H²cos²θ) = √((R − h)(R + h))/R;

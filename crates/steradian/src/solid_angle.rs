@@ -238,6 +238,12 @@ fn fan_signed(p: DVec3, v: &[DVec3], n: DVec3) -> Result<f64> {
 /// assert!((w - 4.0 * std::f64::consts::PI / 6.0).abs() < 1e-15);
 /// ```
 ///
+/// Edge cases (tested against closed forms): P in the plane outside the polygon gives
+/// exactly 0; P within rounding of the plane (down to h = 5e-324) gives −sign(h)·(2π − O(h))
+/// over the interior and O(h) outside, never beyond 2π; a tiny far polygon keeps its
+/// relative accuracy (Ω down to ~1e-300, no false 0) and a huge near one tends to 2π
+/// from below.
+///
 /// # Errors
 /// `point: must be finite`; `point: on the shape` when P lies in the polygon's plane,
 /// inside it or on its boundary.

@@ -405,3 +405,224 @@ fn spherical_triangle_at_a_subnormal_distance_from_a_vertex_is_refused() {
         }
     }
 }
+
+/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on Pₙ; full f64 accuracy).
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 1.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let k = k as f64;
+                    (p0, p1) = (p1, ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k);
+                }
+                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-16 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
+}
+
+#[test]
+fn receiver_exactly_on_the_light_plane_sees_nothing() {
+    use steradian::geometry::Receiver;
+    use steradian::radiometry::{disk_irradiance, polygon_irradiance};
+    // The light lies in the plane z = 0 beside the receiver: every ray to it is in the
+    // plane, so Ω = 0 and E = 0 exactly, whatever the receiver normal.
+    let sq = [
+        DVec3::new(1.0, -0.5, 0.0),
+        DVec3::new(2.0, -0.5, 0.0),
+        DVec3::new(2.0, 0.5, 0.0),
+        DVec3::new(1.0, 0.5, 0.0),
+    ];
+    let poly = Polygon::new(sq.to_vec()).unwrap();
+    assert_eq!(solid_angle::polygon(DVec3::ZERO, &poly).unwrap(), 0.0, "Ω");
+    let disk = Disk::new(DVec3::new(3.0, 0.0, 0.0), DVec3::Z, 1.0).unwrap();
+    assert_eq!(
+        solid_angle::disk(DVec3::ZERO, &disk).unwrap(),
+        0.0,
+        "disk Ω"
+    );
+    for n in [DVec3::Z, DVec3::X, DVec3::new(1.0, 1.0, 1.0)] {
+        let r = Receiver::new(DVec3::ZERO, n).unwrap();
+        assert_eq!(
+            polygon_irradiance(&r, &sq, 1.0, true).unwrap(),
+            0.0,
+            "E, n = {n}"
+        );
+        assert_eq!(
+            disk_irradiance(&r, &disk, 1.0, true).unwrap(),
+            0.0,
+            "disk E, n = {n}"
+        );
+    }
+}
+
+#[test]
+fn light_edge_exactly_on_the_horizon_matches_the_area_integral() {
+    use steradian::geometry::Receiver;
+    use steradian::radiometry::polygon_irradiance;
+    // A vertical rectangle x = 1, y ∈ [−a, a], z ∈ [0, b] standing on the receiver's
+    // tangent plane (its bottom edge on the horizon). E = L ∫∫ cosθᵢ cosθₒ / R² dA with
+    // cosθᵢ = z/R, cosθₒ = 1/R: the integrand z/R⁴ is smooth, 48 × 48 Gauss–Legendre.
+    let (a, b) = (0.7, 1.3);
+    let gl = gauss_legendre(48);
+    let mut want = 0.0;
+    for &(sy, wy) in &gl {
+        for &(sz, wz) in &gl {
+            let (y, z) = (a * sy, 0.5 * b * (sz + 1.0));
+            let r2 = 1.0 + y * y + z * z;
+            want += wy * wz * a * 0.5 * b * z / (r2 * r2);
+        }
+    }
+    want /= PI; // E / (πL) is the configuration factor; L = 1 below, E = π·F.
+    let r = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
+    let quad = [
+        DVec3::new(1.0, -a, 0.0),
+        DVec3::new(1.0, a, 0.0),
+        DVec3::new(1.0, a, b),
+        DVec3::new(1.0, -a, b),
+    ];
+    let e = polygon_irradiance(&r, &quad, 1.0, true).unwrap();
+    assert!((e - PI * want).abs() < 1e-13 * e, "E {e} vs {}", PI * want);
+    // The same rectangle pushed 1e-300 below the horizon or lifted 1e-300 above it:
+    // the clip must not jump.
+    for dz in [-1e-300, 1e-300] {
+        let q: Vec<DVec3> = quad.iter().map(|v| *v + DVec3::Z * dz).collect();
+        let e2 = polygon_irradiance(&r, &q, 1.0, true).unwrap();
+        assert!(
+            (e2 - e).abs() < 1e-15,
+            "continuous at the horizon: {e2} vs {e}"
+        );
+    }
+}
+
+#[test]
+fn tiny_far_shapes_keep_their_relative_accuracy_and_do_not_underflow() {
+    use steradian::geometry::Receiver;
+    use steradian::radiometry::{disk_irradiance, sphere_irradiance};
+    let rel = |got: f64, want: f64| ((got - want) / want).abs();
+    // Square of side s on axis at distance d: Ω = 4 asin(s² / (s² + 4d²)) (pyramid
+    // formula); disk: Ω = 2π R² / (ρ(ρ + d)), ρ = √(d² + R²), E = πL R² / ρ²;
+    // sphere: Ω = 2π (R/d)² / (1 + √(1 − (R/d)²)), E = πL (R/d)² on axis.
+    for (s, d) in [
+        (1e-6_f64, 1e6_f64),
+        (1e-100, 1e50),
+        (1e-140, 1e10),
+        (1.0, 1e140),
+    ] {
+        let x = s * s / (s * s + 4.0 * d * d);
+        let want = 4.0 * x.asin();
+        assert!(want > 0.0, "the reference itself is representable");
+        let rect = Rectangle::new(
+            DVec3::new(-s / 2.0, -s / 2.0, d),
+            [DVec3::X * s, DVec3::Y * s],
+        )
+        .unwrap();
+        let w = solid_angle::rectangle(DVec3::ZERO, &rect).unwrap();
+        assert!(rel(w, want) < 1e-12, "square s={s} d={d}: {w} vs {want}");
+        let poly = Polygon::new(rect.vertices().to_vec()).unwrap();
+        let w = solid_angle::polygon(DVec3::ZERO, &poly).unwrap();
+        assert!(rel(w, want) < 1e-12, "polygon s={s} d={d}: {w} vs {want}");
+        let r_disk = s;
+        let rho = (d * d + r_disk * r_disk).sqrt();
+        let disk = Disk::new(DVec3::Z * d, -DVec3::Z, r_disk).unwrap();
+        let want_d = TAU * r_disk / rho * (r_disk / (rho + d));
+        let w = solid_angle::disk(DVec3::ZERO, &disk).unwrap();
+        assert!(rel(w, want_d) < 1e-12, "disk s={s} d={d}: {w} vs {want_d}");
+        let rc = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
+        let e = disk_irradiance(&rc, &disk, 1.0, true).unwrap();
+        let want_e = PI * (r_disk / rho) * (r_disk / rho);
+        assert!(
+            rel(e, want_e) < 1e-12,
+            "disk E s={s} d={d}: {e} vs {want_e}"
+        );
+        let sph = Sphere::new(DVec3::Z * d, s).unwrap();
+        let q = s / d;
+        let want_s = TAU * q * q / (1.0 + (1.0 - q * q).sqrt());
+        let w = solid_angle::sphere(DVec3::ZERO, &sph).unwrap();
+        assert!(
+            rel(w, want_s) < 1e-12,
+            "sphere s={s} d={d}: {w} vs {want_s}"
+        );
+        let e = sphere_irradiance(&rc, &sph, 1.0).unwrap();
+        assert!(rel(e, PI * q * q) < 1e-12, "sphere E s={s} d={d}: {e}");
+    }
+}
+
+#[test]
+fn huge_near_shapes_approach_two_pi_from_below() {
+    use steradian::geometry::Receiver;
+    use steradian::radiometry::disk_irradiance;
+    // Square of side s at distance d ≪ s on axis: 2π − Ω = 4 acos(x), x = s²/(s² + 4d²),
+    // with acos(x) = atan2(√((1 − x)(1 + x)), x) and 1 − x = 4d²/(s² + 4d²) exact.
+    for (s, d) in [
+        (1e6_f64, 1e-6_f64),
+        (1e100, 1.0),
+        (1.0, 1e-100),
+        (2.0, 1e-300),
+    ] {
+        let den = s * s + 4.0 * d * d;
+        let x = s * s / den;
+        let one_minus = 4.0 * d * d / den;
+        let deficit = 4.0 * (one_minus * (1.0 + x)).sqrt().atan2(x);
+        let rect = Rectangle::new(
+            DVec3::new(-s / 2.0, -s / 2.0, d),
+            [DVec3::X * s, DVec3::Y * s],
+        )
+        .unwrap();
+        let w = solid_angle::rectangle(DVec3::ZERO, &rect).unwrap();
+        assert!(w <= TAU, "Ω ≤ 2π: {w}");
+        assert!(
+            (TAU - w - deficit).abs() < 1e-15,
+            "s={s} d={d}: 2π − Ω = {}",
+            TAU - w
+        );
+        // Disk of radius R ≫ d: E = πL R²/(d² + R²) → πL, Ω = 2π(1 − d/ρ).
+        let disk = Disk::new(DVec3::Z * d, -DVec3::Z, s).unwrap();
+        let rho = (d * d + s * s).sqrt();
+        let w = solid_angle::disk(DVec3::ZERO, &disk).unwrap();
+        assert!((w - TAU * (1.0 - d / rho)).abs() < 1e-14, "disk Ω {w}");
+        let rc = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
+        let e = disk_irradiance(&rc, &disk, 1.0, true).unwrap();
+        assert!((e - PI * (s / rho) * (s / rho)).abs() < 1e-14, "disk E {e}");
+        assert!(e <= PI, "E ≤ πL");
+    }
+}
+
+#[test]
+fn sphere_tangent_to_the_horizon_has_the_fully_visible_irradiance() {
+    use steradian::geometry::Receiver;
+    use steradian::radiometry::sphere_irradiance;
+    // A sphere of radius R whose centre is at height h = R above the tangent plane, at
+    // distance D from the receiver: its cone of directions just touches the horizon,
+    // the sphere is wholly visible and E = πL (R/D)² cosθ = πL R³/D³.
+    let rc = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
+    for (radius, horizontal) in [(1.0, 3.0), (0.5, 1e-3), (1e-3, 100.0), (2.0, 2.0)] {
+        let c = DVec3::new(horizontal, 0.0, radius);
+        let dist = c.length();
+        let want = PI * (radius / dist).powi(3);
+        let s = Sphere::new(c, radius).unwrap();
+        let e = sphere_irradiance(&rc, &s, 1.0).unwrap();
+        assert!(
+            ((e - want) / want).abs() < 1e-13,
+            "tangent R={radius}: {e} vs {want}"
+        );
+        // Continuous through the tangent case (the partly-hidden branch starts here).
+        for dh in [-1e-12, 1e-12] {
+            let s = Sphere::new(c + DVec3::Z * dh * radius, radius).unwrap();
+            let e2 = sphere_irradiance(&rc, &s, 1.0).unwrap();
+            assert!(
+                ((e2 - e) / e).abs() < 1e-9,
+                "continuous near tangency: {e2} vs {e}"
+            );
+        }
+    }
+}
