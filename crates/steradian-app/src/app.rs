@@ -83,6 +83,10 @@ pub struct SteradianApp {
     pub messages: Vec<String>,
     /// The text of the last saved or shown scene.
     pub scene_text: Option<String>,
+    /// "Load scene": the path typed in the File menu (desktop).
+    pub load_path: String,
+    /// "Load scene": the TOML text pasted in the File menu (desktop and web).
+    pub load_text: String,
     /// Frame statistics.
     pub stats: FrameStats,
     options: Options,
@@ -111,6 +115,8 @@ impl SteradianApp {
             gpu,
             messages: Vec::new(),
             scene_text: None,
+            load_path: String::new(),
+            load_text: String::new(),
             stats: FrameStats::default(),
             options,
             frames: 0,
@@ -262,19 +268,25 @@ impl SteradianApp {
         }
     }
 
+    /// Gives a parsed scene to the open lesson, else to the first lesson that uses it
+    /// (which is then opened); whether one did.
+    fn apply_to_lessons(&mut self, scene: &steradian::scene::Scene) -> bool {
+        if self.lesson_mut().apply_scene(scene) {
+            return true;
+        }
+        if let Some(i) = self.lessons.iter_mut().position(|l| l.apply_scene(scene)) {
+            let id = self.lessons[i].id();
+            self.open(id);
+            return true;
+        }
+        false
+    }
+
     /// Loads a preset scene into the lessons that use it.
     pub fn load_preset(&mut self, name: &str, text: &str) {
         match crate::presets::parse(text) {
             Ok(scene) => {
-                let mut used = false;
-                if self.lesson_mut().apply_scene(&scene) {
-                    used = true;
-                } else if let Some(i) = self.lessons.iter_mut().position(|l| l.apply_scene(&scene))
-                {
-                    let id = self.lessons[i].id();
-                    self.open(id);
-                    used = true;
-                }
+                let used = self.apply_to_lessons(&scene);
                 self.messages.push(if used {
                     format!("{name}: loaded")
                 } else {
@@ -282,6 +294,70 @@ impl SteradianApp {
                 });
             }
             Err(e) => self.messages.push(format!("{name}: {e}")),
+        }
+    }
+
+    /// "Load scene (TOML)": parses `text` with the core and applies it like a preset.
+    /// On a parse error the status line shows the core's one-line message exactly
+    /// (e.g. `emitter[0].radius: must be finite (got NaN)`) and no lesson changes.
+    /// Returns whether a lesson took the scene.
+    pub fn load_scene_text(&mut self, text: &str) -> bool {
+        let lang = self.settings.lang;
+        match crate::presets::parse(text) {
+            Ok(scene) => {
+                let used = self.apply_to_lessons(&scene);
+                self.messages.push(if used {
+                    lang.tr("сцена загружена", "scene loaded").to_owned()
+                } else {
+                    lang.tr(
+                        "сцена прочитана, но ни один урок её не использует",
+                        "scene read, but no lesson uses it",
+                    )
+                    .to_owned()
+                });
+                used
+            }
+            Err(e) => {
+                self.messages.push(e.to_string());
+                false
+            }
+        }
+    }
+
+    /// "Load scene (TOML)" from a file (desktop): reads `path` and loads its text; an
+    /// unreadable file leaves `path: <reason>` in the status line.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn load_scene_file(&mut self, path: &str) -> bool {
+        match std::fs::read_to_string(path) {
+            Ok(text) => self.load_scene_text(&text),
+            Err(e) => {
+                self.messages.push(format!("{path}: {e}"));
+                false
+            }
+        }
+    }
+
+    fn load_scene_menu(&mut self, ui: &mut egui::Ui) {
+        let lang = self.settings.lang;
+        #[cfg(not(target_arch = "wasm32"))]
+        ui.horizontal(|ui| {
+            ui.label(lang.tr("Файл:", "File:"));
+            ui.text_edit_singleline(&mut self.load_path);
+            if ui.button(lang.tr("Открыть", "Open")).clicked() {
+                let path = self.load_path.clone();
+                self.load_scene_file(&path);
+            }
+        });
+        ui.label(lang.tr("или вставьте текст TOML:", "or paste TOML text:"));
+        ui.add(
+            egui::TextEdit::multiline(&mut self.load_text)
+                .code_editor()
+                .desired_rows(8)
+                .desired_width(360.0),
+        );
+        if ui.button(lang.tr("Применить", "Apply")).clicked() {
+            let text = self.load_text.clone();
+            self.load_scene_text(&text);
         }
     }
 
@@ -370,6 +446,12 @@ impl SteradianApp {
                         }
                     }
                 });
+                ui.menu_button(
+                    lang.tr("Загрузить сцену (TOML)", "Load scene (TOML)"),
+                    |ui| {
+                        self.load_scene_menu(ui);
+                    },
+                );
                 if ui
                     .button(lang.tr("Сохранить сцену (TOML)", "Save scene (TOML)"))
                     .clicked()
