@@ -532,7 +532,7 @@ fn tiny_far_shapes_keep_their_relative_accuracy_and_do_not_underflow() {
         let w = solid_angle::polygon(DVec3::ZERO, &poly).unwrap();
         assert!(rel(w, want) < 1e-12, "polygon s={s} d={d}: {w} vs {want}");
         let r_disk = s;
-        let rho = (d * d + r_disk * r_disk).sqrt();
+        let rho = d.hypot(r_disk);
         let disk = Disk::new(DVec3::Z * d, -DVec3::Z, r_disk).unwrap();
         let want_d = TAU * r_disk / rho * (r_disk / (rho + d));
         let w = solid_angle::disk(DVec3::ZERO, &disk).unwrap();
@@ -587,7 +587,7 @@ fn huge_near_shapes_approach_two_pi_from_below() {
         );
         // Disk of radius R ≫ d: E = πL R²/(d² + R²) → πL, Ω = 2π(1 − d/ρ).
         let disk = Disk::new(DVec3::Z * d, -DVec3::Z, s).unwrap();
-        let rho = (d * d + s * s).sqrt();
+        let rho = d.hypot(s);
         let w = solid_angle::disk(DVec3::ZERO, &disk).unwrap();
         assert!((w - TAU * (1.0 - d / rho)).abs() < 1e-14, "disk Ω {w}");
         let rc = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
