@@ -176,3 +176,91 @@ fn every_preset_passes_the_parser_driver() {
     }
     assert!(n >= 10, "found only {n} presets");
 }
+
+/// The minimal tapes proptest shrank the sampling findings to (TESTING.md 14, 16, 17,
+/// 18, 19), replayed through the driver.
+#[test]
+fn sampling_findings_stay_fixed() {
+    let z = |n: usize| vec![0.0; n];
+    let tapes: Vec<(Vec<f64>, Vec<u8>)> = vec![
+        // 14: polygon sampler direction of length 1 − 9e-9.
+        (
+            vec![0.717_651_359_842_169_7, 2.563_672_661_760_400_7],
+            vec![6, 5, 5, 0, 191, 100, 4, 123, 18],
+        ),
+        // 16: a NaN receiver point given to the infallible area-pdf conversion.
+        (
+            [
+                z(13),
+                vec![
+                    f64::MIN_POSITIVE,
+                    f64::MIN_POSITIVE,
+                    f64::MIN_POSITIVE,
+                    5e-324,
+                    5.435_595_662_029_880_4e-151,
+                    5e-324,
+                    3.384_587_243_471_429,
+                    f64::NAN,
+                    0.0,
+                    0.0,
+                ],
+            ]
+            .concat(),
+            vec![12, 0, 0, 133, 132, 122, 42],
+        ),
+        // 17: P within 1e-323 of a triangle's vertex, NaN samples.
+        (
+            [
+                z(13),
+                vec![
+                    5e-324,
+                    0.642_494_298_622_418_9,
+                    0.0,
+                    f64::MIN_POSITIVE,
+                    5e-324,
+                    0.0,
+                    -2.153_289_037_672_961,
+                    5e-324,
+                    5e-324,
+                    1.0,
+                    -1e-323,
+                    0.0,
+                    0.0,
+                    f64::MIN_POSITIVE,
+                    0.0,
+                ],
+            ]
+            .concat(),
+            vec![72, 0, 0, 83, 110, 27, 214],
+        ),
+        // 18: a disk sample 4e-158 from the receiver, G = 1/R² beyond f64::MAX.
+        (
+            [
+                z(13),
+                vec![
+                    -3.040_799_723_395_669_4,
+                    0.565_415_244_874_385_3,
+                    0.0,
+                    1.925_277_255_904_547_7,
+                    0.0,
+                    3.629_528_381_046_982e80,
+                    1e-77,
+                ],
+            ]
+            .concat(),
+            vec![6, 30, 0, 5, 78, 1],
+        ),
+        // 19: C′ exactly opposite B in the spherical-triangle map, a direction of length 0.5.
+        (
+            [
+                z(22),
+                vec![-1.088_499_686_299_881_6e16, 0.0, 1.299_094_244_509_090_7],
+            ]
+            .concat(),
+            vec![14, 58, 249, 11, 110, 40, 129, 92],
+        ),
+    ];
+    for (vals, picks) in tapes {
+        fuzz_common::sampling(&mut Tape::new(vals, picks));
+    }
+}

@@ -175,7 +175,11 @@ impl SphericalTriangle {
         // to B, one pass leaves w tilted towards B by ~ε|d|/|d⊥| and the direction
         // short by as much as 1e-8.
         let w = d - d.dot(self.b) * self.b;
-        let w = (w - w.dot(self.b) * self.b).normalize_or_zero();
+        // C′ exactly opposite B (d = −2B): every great circle through B reaches it; take
+        // any one rather than a zero w (a direction of length 1 − omz).
+        let w = (w - w.dot(self.b) * self.b)
+            .try_normalize()
+            .unwrap_or_else(|| self.b.any_orthonormal_vector());
         let omz = u1 * q;
         let sin_t = safe_sqrt(omz * (2.0 - omz));
         (1.0 - omz) * self.b + sin_t * w
@@ -200,7 +204,9 @@ impl SphericalTriangle {
         let z = 1.0 - u[1] * (1.0 - c_hat.dot(self.b));
         // Twice, as in `along_arc`: C′ nearly opposite B leaves one pass tilted.
         let w = c_hat - c_hat.dot(self.b) * self.b;
-        let w = (w - w.dot(self.b) * self.b).normalize_or_zero();
+        let w = (w - w.dot(self.b) * self.b)
+            .try_normalize()
+            .unwrap_or_else(|| self.b.any_orthonormal_vector());
         let dir = z * self.b + safe_sqrt(1.0 - z * z) * w;
         DirectionSample {
             dir: if dir.is_finite() { dir } else { self.b },

@@ -520,7 +520,13 @@ fn check_area_sample(what: &str, s: &area::AreaSample, p: DVec3) {
     // a NaN point gives a NaN by IEEE propagation, not a finding.
     if p.is_finite() {
         check_pdf(what, s.solid_angle_pdf(p));
-        fin(what, s.geometry_term(p, DVec3::Z));
+        let g = s.geometry_term(p, DVec3::Z);
+        // G ≤ 1/R²: for R below ~1e-154 the true value exceeds f64::MAX and +∞ is its
+        // correct rounding (the estimator driver checks the weights themselves).
+        let touching = (s.point - p).abs().max_element() < 1e-150;
+        if !(touching && g == f64::INFINITY) {
+            fin(what, g);
+        }
     }
 }
 
