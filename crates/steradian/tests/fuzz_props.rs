@@ -178,8 +178,9 @@ fn every_preset_passes_the_parser_driver() {
 }
 
 /// The minimal tapes proptest shrank the sampling findings to (TESTING.md 14, 16, 17,
-/// 18, 19), replayed through the driver.
+/// 18, 19, 21–23), replayed through the driver.
 #[test]
+#[allow(clippy::too_many_lines)] // one literal tape per finding
 fn sampling_findings_stay_fixed() {
     let z = |n: usize| vec![0.0; n];
     let tapes: Vec<(Vec<f64>, Vec<u8>)> = vec![
@@ -258,6 +259,65 @@ fn sampling_findings_stay_fixed() {
             ]
             .concat(),
             vec![14, 58, 249, 11, 110, 40, 129, 92],
+        ),
+        // 21: a spherical-rectangle direction normalised from a vector of size ~1e-160.
+        (
+            [
+                z(14),
+                vec![
+                    5e-324,
+                    -0.0,
+                    0.0,
+                    -2.514_984_237_669_030_3,
+                    -3.541_366_847_489_792_6,
+                    0.0,
+                    1e-160,
+                ],
+            ]
+            .concat(),
+            vec![162, 2, 70, 104, 152, 22, 183],
+        ),
+        // 22: the same rectangle seen from 1e160 away: x_u² + z₀² overflowed, NaN points.
+        (
+            [
+                z(14),
+                vec![
+                    5e-324,
+                    -0.0,
+                    0.0,
+                    -2.514_984_237_669_030_3,
+                    -3.541_366_847_489_792_6,
+                    0.0,
+                    1e160,
+                ],
+            ]
+            .concat(),
+            vec![162, 0, 0, 104, 152, 22, 57],
+        ),
+        // 23: the inverse at a direction along an edge line of the rectangle, 0/0.
+        (
+            vec![
+                0.0,
+                0.973_457_955_846_846,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                2.283_333_603_118_804_5,
+                0.0,
+                5e-324,
+                -3.304_988_662_787_590_4,
+                2.499_991_743_884_35e-240,
+                -3.179_317_131_909_615,
+                1.964_986_800_410_561_3,
+            ],
+            vec![20, 0, 1, 0, 12, 34, 31, 37, 0],
         ),
     ];
     for (vals, picks) in tapes {

@@ -44,13 +44,17 @@ pub struct SphericalRectangle {
     k: f64,
     n0: DVec3,
     solid_angle: f64,
+    /// The power of two the local coordinates are measured in.
+    len: f64,
 }
 
 impl SphericalRectangle {
     /// The spherical rectangle of `rect` seen from `p`.
     ///
     /// # Errors
-    /// `point: must be finite`; `point: in the plane of the rectangle (zero solid angle)`.
+    /// `point: must be finite`; `point: in the plane of the rectangle (zero solid angle)`;
+    /// `point: too close to the plane of the rectangle to sample its solid angle`;
+    /// `point: coordinates out of range` when its distance overflows.
     ///
     /// ```
     /// use steradian::{geometry::Rectangle, sampling::spherical_rectangle::SphericalRectangle, DVec3};
@@ -74,6 +78,22 @@ impl SphericalRectangle {
         }
         let (x0, y0) = (d.dot(x), d.dot(y));
         let (x1, y1) = (x0 + exl, y0 + eyl);
+        // The map squares local lengths (x_u² + z₀² + y²): keep them near 1 by a power of
+        // two (P may be 1e160 away, or 1e-160 close); `len` converts back.
+        let m = x0
+            .abs()
+            .max(x1.abs())
+            .max(y0.abs())
+            .max(y1.abs())
+            .max(z0.abs());
+        let len = if m > 1e-60 && m < 1e60 {
+            1.0
+        } else if m.is_finite() && m > 0.0 {
+            2f64.powi(m.log2().floor() as i32)
+        } else {
+            return Err(Error::invalid("point", "coordinates out of range"));
+        };
+        let (x0, x1, y0, y1, z0) = (x0 / len, x1 / len, y0 / len, y1 / len, z0 / len);
         let v00 = DVec3::new(x0, y0, z0);
         let v01 = DVec3::new(x0, y1, z0);
         let v10 = DVec3::new(x1, y0, z0);
@@ -117,6 +137,7 @@ impl SphericalRectangle {
             k: g2 + g3,
             n0,
             solid_angle: omega,
+            len,
         })
     }
 
@@ -143,8 +164,7 @@ impl SphericalRectangle {
         };
         let xu = (-(cu * self.z0) / safe_sqrt(1.0 - cu * cu)).clamp(self.x0, self.x1);
         let dd2 = xu * xu + self.z0sq;
-        let h0 = self.y0 / (dd2 + self.y0 * self.y0).sqrt();
-        let h1 = self.y1 / (dd2 + self.y1 * self.y1).sqrt();
+        let (h0, h1) = (sine(self.y0, dd2), sine(self.y1, dd2));
         let hv = h0 + u[1] * (h1 - h0);
         let hv2 = hv * hv;
         let yv = if hv2 < 1.0 {
@@ -152,7 +172,7 @@ impl SphericalRectangle {
         } else {
             self.y1
         };
-        self.o + xu * self.x + yv * self.y + self.z0 * self.z
+        self.o + (xu * self.x + yv * self.y + self.z0 * self.z) * self.len
     }
 
     /// The sampled direction and its pdf 1/Ω.
@@ -166,9 +186,15 @@ impl SphericalRectangle {
             0.5 * (self.y0 + self.y1),
             self.z0,
         );
-        let dir = (self.sample_point(u) - self.o)
-            .try_normalize()
-            .or_else(|| (centre.x * self.x + centre.y * self.y + centre.z * self.z).try_normalize())
+        // `unit` scales by the largest component first: `try_normalize` of a vector of
+        // size ~1e-160 squares it into the subnormals and is off by up to 1e-5.
+        let dir = crate::geometry::unit("dir", self.sample_point(u) - self.o)
+            .or_else(|_| {
+                crate::geometry::unit(
+                    "dir",
+                    centre.x * self.x + centre.y * self.y + centre.z * self.z,
+                )
+            })
             .unwrap_or(-self.z);
         DirectionSample {
             dir,
@@ -226,14 +252,23 @@ impl SphericalRectangle {
         let au = angle_between(-self.n0, n1) + angle_between(-n1, n2) - TAU;
         let u0 = ((au + self.k) / self.solid_angle).clamp(0.0, 1.0);
         let dd2 = xu * xu + self.z0sq;
-        let h0 = self.y0 / (dd2 + self.y0 * self.y0).sqrt();
-        let h1 = self.y1 / (dd2 + self.y1 * self.y1).sqrt();
-        let hv = yv / (dd2 + yv * yv).sqrt();
+        let (h0, h1) = (sine(self.y0, dd2), sine(self.y1, dd2));
+        let hv = sine(yv, dd2);
         let u1 = if h1 > h0 {
             ((hv - h0) / (h1 - h0)).clamp(0.0, 1.0)
         } else {
             0.0
         };
         Some([u0, u1])
+    }
+}
+
+/// y/√(d² + y²), the sine of the elevation of (x_u, y) seen along the plane; 0 for y = 0
+/// even when d² underflows to 0 (P within rounding of an edge line), never 0/0.
+fn sine(y: f64, dd2: f64) -> f64 {
+    if y == 0.0 {
+        0.0
+    } else {
+        y / (dd2 + y * y).sqrt()
     }
 }
