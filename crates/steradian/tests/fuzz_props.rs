@@ -178,7 +178,7 @@ fn every_preset_passes_the_parser_driver() {
 }
 
 /// The minimal tapes proptest shrank the sampling findings to (TESTING.md 14, 16, 17,
-/// 18, 19, 21–23), replayed through the driver.
+/// 18, 19, 21–24), replayed through the driver.
 #[test]
 #[allow(clippy::too_many_lines)] // one literal tape per finding
 fn sampling_findings_stay_fixed() {
@@ -318,6 +318,29 @@ fn sampling_findings_stay_fixed() {
                 1.964_986_800_410_561_3,
             ],
             vec![20, 0, 1, 0, 12, 34, 31, 37, 0],
+        ),
+        // 24: P at distance 1 from a vertex of a triangle of size 6e20: the edge form of
+        // B − A cancelled from 1e21, a direction of length 4e9.
+        (
+            [
+                vec![0.0, -2.833_724_158_877_544_6],
+                z(11),
+                vec![
+                    -2.349_496_925_057_124,
+                    0.0,
+                    f64::MIN_POSITIVE,
+                    0.0,
+                    5e-324,
+                    -2.553_175_133_110_551_5e20,
+                    -1.581_573_805_666_019_1,
+                    -0.519_667_372_634_061_4,
+                    5e-324,
+                    0.0,
+                    1.0,
+                ],
+            ]
+            .concat(),
+            vec![30, 0, 1, 66, 15, 183, 99, 2],
         ),
     ];
     for (vals, picks) in tapes {

@@ -102,7 +102,16 @@ impl SphericalTriangle {
         else {
             return Err(Error::invalid("point", "at a vertex of the triangle"));
         };
-        let b_minus_a = unit_difference(a, b, e1);
+        // The edge form keeps B − A's digits when A and B are close; but it divides the
+        // edge by |b|, so with P near a vertex (|b| ≪ |e|) its two terms cancel from
+        // ~|e|/|b|. There the unit vectors are far apart (or one is tiny): subtract them.
+        let (la, lb) = (a.length(), b.length());
+        let direct = ub - ua;
+        let b_minus_a = if direct.length() > 0.5 || la.min(lb) < 1e-4 * la.max(lb) {
+            direct
+        } else {
+            unit_difference(a, b, e1)
+        };
         let c_perp = (e2 - e2.dot(ua) * ua).normalize_or_zero();
         let k = 2.0 - 0.5 * b_minus_a.length_squared();
         let g = ua.dot(b_minus_a.cross(c_perp));
