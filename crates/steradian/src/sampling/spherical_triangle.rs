@@ -55,7 +55,9 @@ impl SphericalTriangle {
     /// The spherical triangle of `tri` seen from `p`.
     ///
     /// # Errors
-    /// `point: must be finite`; `point: in the plane of the triangle (zero solid angle)`.
+    /// `point: must be finite`; `point: in the plane of the triangle (zero solid angle)`;
+    /// `point: at a vertex of the triangle` when P is within 1e-150 of the triangle's
+    /// size from a vertex (the unit vectors of the map would underflow).
     ///
     /// ```
     /// use steradian::{geometry::Triangle, sampling::spherical_triangle::SphericalTriangle, DVec3};
@@ -93,11 +95,24 @@ impl SphericalTriangle {
         }
         // Unit vertex directions without underflow: P may sit within rounding of a
         // vertex, where |a|² underflows although a ≠ 0.
-        let (Ok(ua), Ok(ub), Ok(uc)) = (unit("point", a), unit("point", b), unit("point", c))
+        // Within 1e-150 of the triangle's size the products of lengths in
+        // `unit_difference` underflow (|a||b|(|a| + |b|) = 0 for |a| ~ 5e-324).
+        let near = a.length().min(b.length()).min(c.length()) < 1e-150;
+        let (false, Ok(ua), Ok(ub), Ok(uc)) =
+            (near, unit("point", a), unit("point", b), unit("point", c))
         else {
             return Err(Error::invalid("point", "at a vertex of the triangle"));
         };
-        let b_minus_a = unit_difference(a, b, e1);
+        // The edge form keeps B − A's digits when A and B are close; but it divides the
+        // edge by |b|, so with P near a vertex (|b| ≪ |e|) its two terms cancel from
+        // ~|e|/|b|. There the unit vectors are far apart (or one is tiny): subtract them.
+        let (la, lb) = (a.length(), b.length());
+        let direct = ub - ua;
+        let b_minus_a = if direct.length() > 0.5 || la.min(lb) < 1e-4 * la.max(lb) {
+            direct
+        } else {
+            unit_difference(a, b, e1)
+        };
         let c_perp = (e2 - e2.dot(ua) * ua).normalize_or_zero();
         let k = 2.0 - 0.5 * b_minus_a.length_squared();
         let g = ua.dot(b_minus_a.cross(c_perp));
@@ -165,7 +180,16 @@ impl SphericalTriangle {
     /// The point at 1 − cosθ = u₁(1 − C′·B) on the arc from B towards C′ = B + d.
     fn along_arc(&self, d: DVec3, u1: f64) -> DVec3 {
         let q = 0.5 * d.length_squared(); // 1 − C′·B
-        let w = (d - d.dot(self.b) * self.b).normalize_or_zero();
+        // Gram–Schmidt twice: when C′ is nearly opposite B (a triangle seen from within
+        // rounding of its plane spans nearly a half great circle) d is nearly parallel
+        // to B, one pass leaves w tilted towards B by ~ε|d|/|d⊥| and the direction
+        // short by as much as 1e-8.
+        let w = d - d.dot(self.b) * self.b;
+        // C′ exactly opposite B (d = −2B): every great circle through B reaches it; take
+        // any one rather than a zero w (a direction of length 1 − omz).
+        let w = (w - w.dot(self.b) * self.b)
+            .try_normalize()
+            .unwrap_or_else(|| self.b.any_orthonormal_vector());
         let omz = u1 * q;
         let sin_t = safe_sqrt(omz * (2.0 - omz));
         (1.0 - omz) * self.b + sin_t * w
@@ -188,7 +212,11 @@ impl SphericalTriangle {
         let q = q.clamp(-1.0, 1.0);
         let c_hat = q * self.a + safe_sqrt(1.0 - q * q) * self.c_perp;
         let z = 1.0 - u[1] * (1.0 - c_hat.dot(self.b));
-        let w = (c_hat - c_hat.dot(self.b) * self.b).normalize_or_zero();
+        // Twice, as in `along_arc`: C′ nearly opposite B leaves one pass tilted.
+        let w = c_hat - c_hat.dot(self.b) * self.b;
+        let w = (w - w.dot(self.b) * self.b)
+            .try_normalize()
+            .unwrap_or_else(|| self.b.any_orthonormal_vector());
         let dir = z * self.b + safe_sqrt(1.0 - z * z) * w;
         DirectionSample {
             dir: if dir.is_finite() { dir } else { self.b },

@@ -420,6 +420,19 @@ pub fn geometry(t: &mut Tape) {
                 }
                 let (a, b, c) = (t.f(), t.f(), t.f());
                 ok("small_patch_approx", patch::small_patch_approx(a, b, c));
+                ok("footprint_area", patch::footprint_area(a, b, c));
+                if let Some(s) = ok("area_on_sphere", solid_angle::area_on_sphere(a, b)) {
+                    assert!(s >= 0.0, "area_on_sphere {s} < 0");
+                }
+                if let Some(w) = ok(
+                    "from_area_on_sphere",
+                    solid_angle::from_area_on_sphere(a, b),
+                ) {
+                    within("from_area_on_sphere", w, 0.0, 2.0 * TAU);
+                }
+                if a.is_finite() {
+                    fin("fraction_of_sphere", solid_angle::fraction_of_sphere(a));
+                }
                 for p in [patch::square_patch(a, b, c), patch::disk_patch(a, b, c)]
                     .into_iter()
                     .flatten()
@@ -503,8 +516,18 @@ fn check_area_sample(what: &str, s: &area::AreaSample, p: DVec3) {
     unit_dir(what, s.normal);
     fin(what, s.pdf);
     assert!(s.pdf > 0.0, "{what}: area pdf {} not positive", s.pdf);
-    check_pdf(what, s.solid_angle_pdf(p));
-    fin(what, s.geometry_term(p, DVec3::Z));
+    // The conversions are infallible and take a finite receiver point (their domain);
+    // a NaN point gives a NaN by IEEE propagation, not a finding.
+    if p.is_finite() {
+        check_pdf(what, s.solid_angle_pdf(p));
+        let g = s.geometry_term(p, DVec3::Z);
+        // G ≤ 1/R²: for R below ~1e-154 the true value exceeds f64::MAX and +∞ is its
+        // correct rounding (the estimator driver checks the weights themselves).
+        let touching = (s.point - p).abs().max_element() < 1e-150;
+        if !(touching && g == f64::INFINITY) {
+            fin(what, g);
+        }
+    }
 }
 
 /// The `sampling` target, part 1: warps and shape samplers.
