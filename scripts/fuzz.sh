@@ -5,10 +5,14 @@
 # executions of every target and the time of each phase. Installs the nightly toolchain
 # (minimal profile) and cargo-fuzz (pinned) when they are missing.
 #
-#   scripts/fuzz.sh [SECONDS]        # e.g. scripts/fuzz.sh 45
+#   scripts/fuzz.sh [SECONDS [TARGET...]]   # e.g. scripts/fuzz.sh 45 geometry scene_parser
+#
+# With no TARGET every target runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:-60}
+shift || true
+only=("$@")
 cargo_fuzz_version=0.13.2
 t0=$SECONDS
 phase() { echo "== fuzz [$((SECONDS - t0)) s] $*"; }
@@ -30,7 +34,9 @@ cd fuzz
 phase "build (release with debug assertions, libFuzzer, no sanitizer: the core forbids unsafe code)"
 cargo +nightly fuzz build -O -a -s none
 status=0
-for target in $(cargo +nightly fuzz list); do
+targets=$(cargo +nightly fuzz list)
+[ "${#only[@]}" -gt 0 ] && targets="${only[*]}"
+for target in $targets; do
   mkdir -p "corpus/$target" "artifacts/$target"
   log=$(mktemp)
   # A private copy of the seed corpus, so that a run does not grow the committed one.

@@ -342,8 +342,56 @@ fn sampling_findings_stay_fixed() {
             .concat(),
             vec![30, 0, 1, 66, 15, 183, 99, 2],
         ),
+        // 25: polygon ~8e39 across seen from nearly its plane, a direction of length
+        // 1 + 2e-8.
+        (
+            [
+                vec![2.0],
+                z(14),
+                vec![
+                    -7.765_868_045_275_928e39,
+                    0.0,
+                    -0.0,
+                    1.858_005_167_230_922_1,
+                    1e-8,
+                ],
+            ]
+            .concat(),
+            vec![104, 130, 85, 14, 181, 0, 101, 38, 159, 170, 56],
+        ),
     ];
     for (vals, picks) in tapes {
         fuzz_common::sampling(&mut Tape::new(vals, picks));
     }
+}
+
+/// The libFuzzer inputs kept in `fuzz/findings/` (TESTING.md 22, 26–29: the
+/// spherical-rectangle NaN, an infinite `area` sample for a receiver within 1e-154 of a
+/// sampled point, spherical-triangle directions off unit length) replayed through the
+/// same driver; `fuzz/findings/open/` holds the inputs of findings not fixed yet.
+#[test]
+fn libfuzzer_findings_stay_fixed() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/findings");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).expect("fuzz/findings") {
+        let path = entry.expect("entry").path();
+        if path.is_dir() {
+            continue; // fuzz/findings/open: inputs of findings not fixed yet
+        }
+        let name = path
+            .file_name()
+            .and_then(|s| s.to_str())
+            .unwrap_or_default()
+            .to_owned();
+        let data = std::fs::read(&path).expect("finding");
+        if name.starts_with("sampling-") {
+            fuzz_common::sampling(&mut Tape::from_bytes(&data));
+        } else if name.starts_with("geometry-") {
+            fuzz_common::geometry(&mut Tape::from_bytes(&data));
+        } else {
+            continue;
+        }
+        n += 1;
+    }
+    assert!(n >= 5, "the kept findings were replayed ({n})");
 }

@@ -430,7 +430,11 @@ impl LightEstimator {
                     return Some(0.0);
                 }
                 // max(0, cosθᵢ) |cosθₒ| / R², rescaled where R² would overflow.
-                Some(l * (s.geometry_term(p, n) / s.pdf))
+                let w = l * (s.geometry_term(p, n) / s.pdf);
+                // A point within ~1e-154 of the receiver has a weight beyond f64::MAX:
+                // such a sample (a set of area ~1e-308 on the light) counts as a
+                // zero-pdf sample (`zero_pdf` in the statistics) instead of an infinite one.
+                w.is_finite().then_some(w)
             }
             LightSampler::Direction { sampler, test_hit } => {
                 let s = sampler.sample(u);

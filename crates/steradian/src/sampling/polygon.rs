@@ -131,7 +131,7 @@ impl SolidAnglePolygon {
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         let (k, u0) = pick(&self.cdf, u[0]);
         DirectionSample {
-            dir: self.triangles[k].sample([u0, u[1]]).dir,
+            dir: unit_or_self(self.triangles[k].sample([u0, u[1]]).dir),
             pdf: 1.0 / self.solid_angle,
         }
     }
@@ -142,7 +142,7 @@ impl SolidAnglePolygon {
     pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
         let (k, u0) = pick(&self.cdf, u[0]);
         DirectionSample {
-            dir: self.triangles[k].sample_arvo([u0, u[1]]).dir,
+            dir: unit_or_self(self.triangles[k].sample_arvo([u0, u[1]]).dir),
             pdf: 1.0 / self.solid_angle,
         }
     }
@@ -165,6 +165,13 @@ impl SolidAnglePolygon {
         let lo = if k == 0 { 0.0 } else { self.cdf[k - 1] };
         Some([lo + (self.cdf[k] - lo) * a, b])
     }
+}
+
+/// The direction rescaled to unit length (a fan triangle of a huge polygon seen nearly
+/// edge-on can give a direction off unit length by ~1e-8); unchanged when it is zero or
+/// not finite.
+fn unit_or_self(d: DVec3) -> DVec3 {
+    crate::geometry::unit("direction", d).unwrap_or(d)
 }
 
 /// Sutherland–Hodgman clip of a convex polygon to the half-space n·x ≥ 0.

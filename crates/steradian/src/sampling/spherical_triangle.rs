@@ -179,7 +179,10 @@ impl SphericalTriangle {
 
     /// The point at 1 − cosθ = u₁(1 − C′·B) on the arc from B towards C′ = B + d.
     fn along_arc(&self, d: DVec3, u1: f64) -> DVec3 {
-        let q = 0.5 * d.length_squared(); // 1 − C′·B
+        // 1 − C′·B ∈ [0, 2] for unit C′, B; rounding in d (C′ − B computed without the
+        // cancellation) can push |d|² past 4, and q > 2 would give a direction longer than
+        // 1 (fuzz finding 27: length 1.09).
+        let q = (0.5 * d.length_squared()).min(2.0);
         // Gram–Schmidt twice: when C′ is nearly opposite B (a triangle seen from within
         // rounding of its plane spans nearly a half great circle) d is nearly parallel
         // to B, one pass leaves w tilted towards B by ~ε|d|/|d⊥| and the direction
@@ -192,7 +195,10 @@ impl SphericalTriangle {
             .unwrap_or_else(|| self.b.any_orthonormal_vector());
         let omz = u1 * q;
         let sin_t = safe_sqrt(omz * (2.0 - omz));
-        (1.0 - omz) * self.b + sin_t * w
+        // Unit in exact arithmetic; rescaled so that rounding in w (a triangle of
+        // coordinates ~1e20 seen from nearby) cannot leave it 1e-8 off (finding 28).
+        let dir = (1.0 - omz) * self.b + sin_t * w;
+        crate::geometry::unit("direction", dir).unwrap_or(self.b)
     }
 
     /// Uniform direction by Arvo's published algorithm (with Girard's area and the
@@ -219,7 +225,8 @@ impl SphericalTriangle {
             .unwrap_or_else(|| self.b.any_orthonormal_vector());
         let dir = z * self.b + safe_sqrt(1.0 - z * z) * w;
         DirectionSample {
-            dir: if dir.is_finite() { dir } else { self.b },
+            // Arvo's map is unit only in exact arithmetic; rescaled like `sample`.
+            dir: crate::geometry::unit("direction", dir).unwrap_or(self.b),
             pdf: 1.0 / self.solid_angle,
         }
     }
