@@ -1,5 +1,5 @@
 //! Lesson 9 — estimator race: several Monte Carlo estimators × point sets estimate the
-//! irradiance of one scene as N doubles, live: the estimate with its ±2σ band, the
+//! irradiance of one scene as N grows fourfold per level, live: the estimate with its ±2σ band, the
 //! log-log error with the N^-1/2 and N^-1 guides and the fitted slope, the error against
 //! compute time, and the table of the comparison (mean, std. error, variance per sample,
 //! ns per sample, efficiency, time to 1e-3). Every number is the core's
@@ -808,11 +808,11 @@ impl Lesson for EstimatorRace {
     fn text(&self, lang: Lang) -> &'static str {
         lang.tr(
             "Несколько оценщиков Монте-Карло с разными наборами точек считают одну и ту же \
-             освещённость, N удваивается. Слева — оценка с полосой ±2σ одного прогона и точное \
+             освещённость, N растёт вчетверо от уровня к уровню. Слева — оценка с полосой ±2σ одного прогона и точное \
              значение, справа — ошибка в логарифмическом масштабе с наклоном, ниже — ошибка \
              против времени счёта: выигрывает тот, чья кривая ниже и левее.",
             "Several Monte Carlo estimators with different point sets estimate the same \
-             irradiance as N doubles. Left: the estimate with the ±2σ band of one run and the \
+             irradiance as N grows fourfold per level. Left: the estimate with the ±2σ band of one run and the \
              exact value; right: the error on log-log axes with its slope; below: the error \
              against compute time — the curve lowest and leftmost wins.",
         )
