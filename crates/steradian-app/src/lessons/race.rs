@@ -840,7 +840,15 @@ impl Lesson for EstimatorRace {
                     .push(t_start.duration_since(t).as_secs_f64());
             }
             self.last_frame = Some(t_start);
-            ui.ctx().request_repaint();
+            if matches!(self.mode, Mode::Threads) {
+                // The workers do the work: 20 redraws a second show the progress and leave
+                // the cores to them (a software rasteriser would otherwise take one).
+                ui.ctx()
+                    .request_repaint_after(web_time::Duration::from_millis(50));
+            } else {
+                // Time slices: the work is done in the frames, so keep them coming.
+                ui.ctx().request_repaint();
+            }
         }
         let lang = cx.lang;
         let gap = ui.spacing().item_spacing;
