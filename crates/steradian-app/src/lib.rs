@@ -44,6 +44,10 @@ pub fn start() {
         else {
             return;
         };
+        // `?run`: start the open lesson's run at launch, as the desktop's `--run` does.
+        if web::has_flag("run") {
+            lessons::start_race_at_launch();
+        }
         let options = eframe::WebOptions::default();
         let _ = eframe::WebRunner::new()
             .start(

@@ -125,6 +125,7 @@ fn every_control_of_every_lesson_swept_to_its_ends_and_random_values() {
             }
         }
     }
+    eprintln!("the sweep set {touched} values");
     assert!(
         touched > 100,
         "the sweep set {touched} values (too few controls found?)"

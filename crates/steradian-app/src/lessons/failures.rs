@@ -329,7 +329,7 @@ impl Failures {
         let w = ui.available_width();
         let h = ui.available_height();
         ui.horizontal(|ui| {
-            ui.allocate_ui(egui::vec2(0.5 * w - 4.0, h), |ui| {
+            ui.allocate_ui(egui::vec2((0.5 * w - 4.0).max(0.0), h), |ui| {
                 panel(
                     ui,
                     "pole_theta_phi",
@@ -339,7 +339,7 @@ impl Failures {
                 );
             });
             if cx.step >= 1 {
-                ui.allocate_ui(egui::vec2(0.5 * w - 4.0, h), |ui| {
+                ui.allocate_ui(egui::vec2((0.5 * w - 4.0).max(0.0), h), |ui| {
                     panel(
                         ui,
                         "pole_hemisphere",

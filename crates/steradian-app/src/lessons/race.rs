@@ -852,7 +852,10 @@ impl Lesson for EstimatorRace {
         }
         let lang = cx.lang;
         let gap = ui.spacing().item_spacing;
-        let full = ui.available_size();
+        // At a large UI scale the central panel can be narrower than the gaps.
+        let full = ui
+            .available_size()
+            .max(egui::Vec2::splat(2.0 * gap.x.max(gap.y)));
         let top_left = ui.cursor().min;
         let (top_h, speed_h) = match cx.step {
             0 | 1 => (full.y, 0.0),
@@ -873,7 +876,7 @@ impl Lesson for EstimatorRace {
         });
         self.speed_rect = None;
         if cx.step >= 2 {
-            let r = self.speed_chart(ui, lang, egui::vec2(full.x, speed_h - gap.y));
+            let r = self.speed_chart(ui, lang, egui::vec2(full.x, (speed_h - gap.y).max(0.0)));
             rect = rect.union(r);
             self.speed_rect = Some(r);
         }

@@ -301,10 +301,10 @@ impl ThetaPhi {
         let w = ui.available_width();
         let h = ui.available_height();
         ui.horizontal(|ui| {
-            ui.allocate_ui(egui::vec2(0.55 * w - 4.0, h), |ui| {
+            ui.allocate_ui(egui::vec2((0.55 * w - 4.0).max(0.0), h), |ui| {
                 Self::error_plot(ui, levels, here, cx);
             });
-            ui.allocate_ui(egui::vec2(0.45 * w - 4.0, h), |ui| {
+            ui.allocate_ui(egui::vec2((0.45 * w - 4.0).max(0.0), h), |ui| {
                 Self::sum_plot(ui, cache, levels, cx);
             });
         });

@@ -434,7 +434,8 @@ impl SphereCapSampler {
     ///
     /// # Errors
     /// `point: must be finite`, `point: inside the sphere` (d ≤ R), `point: too far
-    /// from the sphere` when d overflows.
+    /// from the sphere` when d overflows, `point: too close to a sphere this small` when
+    /// the cap's area 2πR²(1 − R/d) underflows (1/A not finite).
     pub fn new(p: DVec3, sphere: &Sphere) -> Result<Self> {
         finite_vec("point", p)?;
         let w = p - sphere.center();
@@ -448,12 +449,21 @@ impl SphereCapSampler {
         if !(d > sphere.radius()) {
             return Err(Error::invalid("point", "inside the sphere"));
         }
-        Ok(Self {
+        let cap = Self {
             center: sphere.center(),
             radius: sphere.radius(),
             frame: Frame::from_unit_normal(w / d),
             one_minus_cos: (d - sphere.radius()) / d,
-        })
+        };
+        // A tiny sphere seen from just above its surface: the cap's area underflows and
+        // the pdf 1/A would be +∞ (fuzz finding 30).
+        if !(1.0 / cap.area()).is_finite() {
+            return Err(Error::invalid(
+                "point",
+                "too close to a sphere this small: its visible cap's area underflows",
+            ));
+        }
+        Ok(cap)
     }
 
     /// The cap area 2πR²(1 − R/d).
