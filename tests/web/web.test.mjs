@@ -4,7 +4,9 @@
 // (non-blank) pixels, follows a hash link to another lesson and asserts the view
 // changed. Screenshots are kept under target/web-test/. A second test runs convergence
 // studies inside the page's wasm module and compares every number, bit for bit, with the
-// native CLI (`steradian converge --json --no-timing`) for the same inputs and seed.
+// native CLI (`steradian converge --json --no-timing`) for the same inputs and seed. A
+// third starts the estimator race (`?run`) and checks that the page keeps drawing frames
+// while the race runs in time slices.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, execSync } from "node:child_process";
@@ -234,6 +236,57 @@ test("wasm and native give bit-identical convergence studies", { timeout: 180_00
     }
     assert.deepEqual(mismatches, [], `${mismatches.length} of ${compared} numbers differ`);
     console.log(`wasm = native, bit for bit: ${compared} numbers in ${DETERMINISM_CASES.length} studies`);
+  } finally {
+    await browser.close();
+    server.kill();
+  }
+});
+
+test("the race runs in time slices without freezing the page", { timeout: 180_000 }, async () => {
+  const port = 8000 + Math.floor(Math.random() * 900);
+  const server = await serve(port);
+  const browser = await chromium.launch({
+    executablePath: chromiumPath(),
+    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
+      "--enable-unsafe-swiftshader", "--no-first-run"],
+  });
+  try {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    const logs = [];
+    page.on("pageerror", (e) => logs.push(`pageerror: ${e}`));
+    // `?run` starts the estimator race at launch (the desktop's --run).
+    await page.goto(`http://127.0.0.1:${port}/index.html?run#estimator-race`);
+    let first;
+    for (let i = 0; i < 120; i++) {
+      first = await canvasStats(page);
+      if (first.nonBackground > 0.02 && first.colours > 20) break;
+      await page.waitForTimeout(250);
+    }
+    assert.ok(first.nonBackground > 0.02, `the race lesson stayed blank\n${logs.join("\n")}`);
+    // While the race runs, the page keeps answering: animation frames keep coming.
+    const gaps = await page.evaluate(() => new Promise((done) => {
+      const t = [];
+      const tick = (now) => {
+        t.push(now);
+        if (now - t[0] < 4000) requestAnimationFrame(tick);
+        else done(t.slice(1).map((x, i) => x - t[i]));
+      };
+      requestAnimationFrame(tick);
+    }));
+    gaps.sort((a, b) => a - b);
+    const median = gaps[Math.floor(gaps.length / 2)];
+    const max = gaps[gaps.length - 1];
+    console.log(`race running: ${gaps.length} animation frames in 4 s, median gap ${median.toFixed(1)} ms, max ${max.toFixed(1)} ms`);
+    await page.screenshot({ path: path.join(out, "web-race.png") });
+    const later = await canvasStats(page);
+    let changed = 0;
+    for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== later.pixels[i]) changed++;
+    assert.ok(changed > 0, "the race's charts did not change while it ran");
+    // No frame may wait on the whole computation: a 12-study race of 10^6 samples takes
+    // minutes in wasm, each slice is 8 ms. SwiftShader draws slowly, so the bound is loose.
+    assert.ok(gaps.length >= 8, `only ${gaps.length} frames in 4 s: the page froze\n${logs.join("\n")}`);
+    assert.ok(max < 1500, `a frame took ${max} ms: the page froze`);
+    assert.deepEqual(logs, [], "no page errors");
   } finally {
     await browser.close();
     server.kill();
