@@ -6,8 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-target/ci}
 mkdir -p "$out"
-# The test profile: its dependencies are already built by `cargo test`.
-cargo build -q --locked --profile test -p steradian-app --bin steradian-app
+# `cargo test --workspace` builds the app's binary for its integration tests, with the
+# same features and profile: after scripts/check.sh this is a no-op, and a separate
+# `cargo build` would rebuild much of the dependency tree with other features.
+cargo test -q --workspace --locked --no-run
 display=:$((90 + RANDOM % 9))
 Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
 xvfb=$!
