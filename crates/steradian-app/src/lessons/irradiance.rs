@@ -588,31 +588,11 @@ impl Lesson for Irradiance {
                     ui.selectable_value(&mut s.estimator, i, k.name());
                 }
             });
-        egui::ComboBox::from_label(lang.tr("точки", "points"))
-            .selected_text(s.point_set().name())
-            .show_ui(ui, |ui| {
-                for (i, p) in POINTS.iter().enumerate() {
-                    ui.selectable_value(&mut s.points, i, p.name());
-                }
-            });
-        if s.point_set() == PointSet::Jittered {
-            super::rectangle_light::jittered_note(ui, lang);
-        }
-        egui::ComboBox::from_label("N")
-            .selected_text(s.samples.to_string())
-            .show_ui(ui, |ui| {
-                for n in SAMPLE_COUNTS {
-                    ui.selectable_value(&mut s.samples, n, n.to_string());
-                }
-            });
-        ui.horizontal(|ui| {
-            let label = ui.label(lang.tr("зерно", "seed"));
-            ui.add(egui::DragValue::new(&mut s.seed).range(0..=1_000_000))
-                .labelled_by(label.id);
-        });
-        ui.add(
-            egui::Slider::new(&mut s.per_frame, 1..=64)
-                .text(lang.tr("выборок за кадр", "samples per frame")),
+        super::irradiance::run_controls(
+            ui,
+            lang,
+            (&mut s.points, &mut s.samples, &mut s.seed, &mut s.per_frame),
+            64,
         );
     }
 
@@ -629,4 +609,40 @@ impl Lesson for Irradiance {
     fn as_any_mut(&mut self) -> &mut dyn Any {
         self
     }
+}
+
+/// The run controls lessons 6 and 8 share: point set (index into [`POINTS`]), N (one of
+/// [`SAMPLE_COUNTS`]), seed and samples per frame (1..=`max_per_frame`).
+pub(super) fn run_controls(
+    ui: &mut egui::Ui,
+    lang: Lang,
+    (points, samples, seed, per_frame): (&mut usize, &mut u64, &mut u64, &mut u32),
+    max_per_frame: u32,
+) {
+    egui::ComboBox::from_label(lang.tr("точки", "points"))
+        .selected_text(POINTS[(*points).min(POINTS.len() - 1)].name())
+        .show_ui(ui, |ui| {
+            for (i, p) in POINTS.iter().enumerate() {
+                ui.selectable_value(points, i, p.name());
+            }
+        });
+    if POINTS.get(*points) == Some(&PointSet::Jittered) {
+        super::rectangle_light::jittered_note(ui, lang);
+    }
+    egui::ComboBox::from_label("N")
+        .selected_text(samples.to_string())
+        .show_ui(ui, |ui| {
+            for n in SAMPLE_COUNTS {
+                ui.selectable_value(samples, n, n.to_string());
+            }
+        });
+    ui.horizontal(|ui| {
+        let label = ui.label(lang.tr("зерно", "seed"));
+        ui.add(egui::DragValue::new(seed).range(0..=1_000_000))
+            .labelled_by(label.id);
+    });
+    ui.add(
+        egui::Slider::new(per_frame, 1..=max_per_frame)
+            .text(lang.tr("выборок за кадр", "samples per frame")),
+    );
 }

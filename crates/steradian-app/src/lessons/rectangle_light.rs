@@ -19,7 +19,7 @@ use steradian::sampling::area::invert_rectangle;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 
-use super::irradiance::{POINTS, SAMPLE_COUNTS};
+use super::irradiance::POINTS;
 use super::{Cx, Lesson};
 use crate::emitter::{EmitterParams, Kind};
 use crate::format::readout;
@@ -571,31 +571,11 @@ impl Lesson for RectangleLight {
                 "hemisphere: cosine sampling",
             ),
         );
-        egui::ComboBox::from_label(lang.tr("точки", "points"))
-            .selected_text(s.point_set().name())
-            .show_ui(ui, |ui| {
-                for (i, p) in POINTS.iter().enumerate() {
-                    ui.selectable_value(&mut s.points, i, p.name());
-                }
-            });
-        if s.point_set() == PointSet::Jittered {
-            jittered_note(ui, lang);
-        }
-        egui::ComboBox::from_label("N")
-            .selected_text(s.samples.to_string())
-            .show_ui(ui, |ui| {
-                for n in SAMPLE_COUNTS {
-                    ui.selectable_value(&mut s.samples, n, n.to_string());
-                }
-            });
-        ui.horizontal(|ui| {
-            let label = ui.label(lang.tr("зерно", "seed"));
-            ui.add(egui::DragValue::new(&mut s.seed).range(0..=1_000_000))
-                .labelled_by(label.id);
-        });
-        ui.add(
-            egui::Slider::new(&mut s.per_frame, 1..=256)
-                .text(lang.tr("выборок за кадр", "samples per frame")),
+        super::irradiance::run_controls(
+            ui,
+            lang,
+            (&mut s.points, &mut s.samples, &mut s.seed, &mut s.per_frame),
+            256,
         );
     }
 
