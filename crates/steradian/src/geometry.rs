@@ -91,12 +91,22 @@ fn scaled_edges(a: DVec3, b: DVec3, c: DVec3) -> (DVec3, DVec3, f64) {
 /// ```
 pub fn unit(field: &str, v: DVec3) -> Result<DVec3> {
     finite_vec(field, v)?;
+    try_unit(v).ok_or_else(|| Error::invalid(field, "must be non-zero"))
+}
+
+/// [`unit`] without the error: `None` for a zero or non-finite `v`. Unlike
+/// `DVec3::try_normalize`, whose squared length underflows below ~1e-154 and overflows
+/// above ~1e154, it gives a unit vector for every finite non-zero `v`.
+pub(crate) fn try_unit(v: DVec3) -> Option<DVec3> {
+    if !v.is_finite() {
+        return None;
+    }
     let m = v.abs().max_element();
     if m == 0.0 {
-        return Err(Error::invalid(field, "must be non-zero"));
+        return None;
     }
     let w = v / m;
-    Ok(w / w.length())
+    Some(w / w.length())
 }
 
 fn positive(field: &str, x: f64) -> Result<f64> {

@@ -626,3 +626,32 @@ fn sphere_tangent_to_the_horizon_has_the_fully_visible_irradiance() {
         }
     }
 }
+
+#[test]
+fn sphere_inverse_of_a_point_a_subnormal_distance_from_the_centre_is_exact() {
+    // Finding 32: x − c of size 1e-160 was normalised through its squared length
+    // (1e-320, subnormal), a direction off unit length by 3e-6, u₀ beyond 1.
+    // Independent value: x − c along (0.6, 0, −0.8) has z = −0.8, so u₀ = (1 − z)/2 = 0.9,
+    // and azimuth 0, so u₁ = 0, at every scale. Below 1e-308 the coordinates themselves
+    // are subnormal (0.6·s keeps only ~s/5e-324 significant steps), hence the wider bound.
+    let sphere = Sphere::new(DVec3::ZERO, 3.0).unwrap();
+    for (k, tol) in [
+        (0, 1e-15),
+        (100, 1e-15),
+        (155, 1e-15),
+        (160, 1e-15),
+        (200, 1e-15),
+        (300, 1e-15),
+        (315, 1e-7),
+        (320, 1e-3),
+    ] {
+        let s = 10f64.powi(-k);
+        let x = DVec3::new(0.6 * s, 0.0, -0.8 * s);
+        let got = steradian::sampling::area::invert_sphere(x, &sphere).unwrap();
+        assert!(
+            (got[0] - 0.9).abs() < tol && got[0] <= 1.0,
+            "1e-{k}: {got:?}"
+        );
+        assert!(got[1].abs() < 1e-15, "1e-{k}: {got:?}");
+    }
+}

@@ -757,7 +757,7 @@ impl LightEstimator {
                 let one_sided = !e.emitter.emitter.two_sided()
                     || matches!(e.emitter.emitter.shape(), Shape::Sphere(_));
                 let lit = e.emitter.faces_p && !(one_sided && s.normal.dot(s.point - p) >= 0.0);
-                let dir = (s.point - p).normalize_or_zero();
+                let dir = crate::geometry::try_unit(s.point - p).unwrap_or(DVec3::ZERO);
                 Some(TracePart {
                     emitter: Some(i),
                     dir,

@@ -412,7 +412,7 @@ pub fn sphere_pdf(sphere: &Sphere) -> f64 {
 /// Inverse of [`sample_sphere`], from the direction of x − centre.
 #[must_use]
 pub fn invert_sphere(x: DVec3, sphere: &Sphere) -> Option<[f64; 2]> {
-    let d = (x - sphere.center()).try_normalize()?;
+    let d = crate::geometry::try_unit(x - sphere.center())?;
     invert_uniform_sphere(d)
 }
 
@@ -490,7 +490,7 @@ impl SphereCapSampler {
     /// The area pdf: 1/A on the visible cap, 0 on the hidden part.
     #[must_use]
     pub fn pdf(&self, x: DVec3) -> f64 {
-        match (x - self.center).try_normalize() {
+        match crate::geometry::try_unit(x - self.center) {
             Some(n) if one_minus_z(self.frame.to_local(n)) <= self.one_minus_cos => {
                 1.0 / self.area()
             }
@@ -501,7 +501,9 @@ impl SphereCapSampler {
     /// Inverse of [`SphereCapSampler::sample`]; `None` outside the visible cap.
     #[must_use]
     pub fn invert(&self, x: DVec3) -> Option<[f64; 2]> {
-        let n = self.frame.to_local((x - self.center).try_normalize()?);
+        let n = self
+            .frame
+            .to_local(crate::geometry::try_unit(x - self.center)?);
         let u0 = one_minus_z(n) / self.one_minus_cos;
         if !(u0 <= 1.0 + 1e-12) {
             return None;

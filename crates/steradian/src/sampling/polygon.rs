@@ -276,7 +276,10 @@ impl ProjectedPolygon {
             .map(|v| frame.to_local(*v - p))
             .collect();
         let clipped = clip(&local, DVec3::Z);
-        let mut dirs: Vec<DVec3> = clipped.iter().filter_map(|v| v.try_normalize()).collect();
+        let mut dirs: Vec<DVec3> = clipped
+            .iter()
+            .filter_map(|v| crate::geometry::try_unit(*v))
+            .collect();
         dirs.dedup_by(|a, b| (*a - *b).length() < 1e-15);
         let below = || {
             Error::invalid(
@@ -307,8 +310,22 @@ impl ProjectedPolygon {
                 let theta = angle_between(a, b);
                 let w = (b - b.dot(a) * a).normalize_or_zero();
                 acc += 0.5 * theta * m.z;
-                cdf.push(acc / e);
+                cdf.push(acc);
                 arcs.push((theta, w, m));
+            }
+            // Normalised by the running sum itself (not by E⊥ from `lambert`): a sum of
+            // non-negative terms is monotone in floating point, so every entry stays in
+            // [0, 1] even for a sliver whose E⊥ is subnormal and the two sums differ in
+            // the 7th digit (fuzz finding 31). A sum that underflowed to 0 falls back to
+            // equal sectors.
+            if acc > 0.0 && acc.is_finite() {
+                for c in &mut cdf {
+                    *c /= acc;
+                }
+            } else {
+                for (i, c) in cdf.iter_mut().enumerate() {
+                    *c = (i + 1) as f64 / k as f64;
+                }
             }
             if let Some(last) = cdf.last_mut() {
                 *last = 1.0;
@@ -459,7 +476,7 @@ impl ProjectedPolygon {
     /// Inverse of [`ProjectedPolygon::sample`] for a world direction; `None` outside.
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
-        let d = self.frame.to_local(dir.try_normalize()?);
+        let d = self.frame.to_local(crate::geometry::try_unit(dir)?);
         if !self.contains_local(d) {
             return None;
         }

@@ -254,7 +254,7 @@ impl SphericalTriangle {
     /// exact arithmetic, [`SphericalTriangle::sample_arvo`]); `None` outside.
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
-        let p = dir.try_normalize()?;
+        let p = crate::geometry::try_unit(dir)?;
         if !self.contains(p) {
             return None;
         }
