@@ -635,23 +635,23 @@ fn sphere_inverse_of_a_point_a_subnormal_distance_from_the_centre_is_exact() {
     // and azimuth 0, so u₁ = 0, at every scale. Below 1e-308 the coordinates themselves
     // are subnormal (0.6·s keeps only ~s/5e-324 significant steps), hence the wider bound.
     let sphere = Sphere::new(DVec3::ZERO, 3.0).unwrap();
-    for (k, tol) in [
-        (0, 1e-15),
-        (100, 1e-15),
-        (155, 1e-15),
-        (160, 1e-15),
-        (200, 1e-15),
-        (300, 1e-15),
-        (315, 1e-7),
-        (320, 1e-3),
+    // Literal scales: `10f64.powi(-320)` is 1/10³²⁰ = 1/∞ = 0 without constant folding.
+    for (s, tol) in [
+        (1.0, 1e-15),
+        (1e-100, 1e-15),
+        (1e-155, 1e-15),
+        (1e-160, 1e-15),
+        (1e-200, 1e-15),
+        (1e-300, 1e-15),
+        (1e-315, 1e-7),
+        (1e-320, 1e-3),
     ] {
-        let s = 10f64.powi(-k);
         let x = DVec3::new(0.6 * s, 0.0, -0.8 * s);
         let got = steradian::sampling::area::invert_sphere(x, &sphere).unwrap();
         assert!(
             (got[0] - 0.9).abs() < tol && got[0] <= 1.0,
-            "1e-{k}: {got:?}"
+            "{s:e}: {got:?}"
         );
-        assert!(got[1].abs() < 1e-15, "1e-{k}: {got:?}");
+        assert!(got[1].abs() < 1e-15, "{s:e}: {got:?}");
     }
 }
