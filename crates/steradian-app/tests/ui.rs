@@ -5,8 +5,6 @@
 mod common;
 use common as gpu;
 
-use std::collections::HashMap;
-
 use eframe::egui;
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -18,27 +16,10 @@ use steradian_app::lessons;
 use steradian_app::{Options, SteradianApp};
 
 fn harness(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
-    let rs = gpu::render_state(test)?;
-    let options = Options {
-        lesson: Some(lesson.to_owned()),
-        fresh: true,
-        ..Options::default()
-    };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-        .build_eframe(move |cc| SteradianApp::new(cc, options));
-    h.run();
-    Some(h)
+    gpu::app(test, lesson)
 }
 
-/// Asserts that a label with exactly this text is shown.
-fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
-    assert!(
-        h.query_all_by_label(text).next().is_some(),
-        "expected a label {text:?} on screen"
-    );
-}
+use gpu::assert_label;
 
 #[test]
 fn every_lesson_renders_a_snapshot() {
@@ -232,22 +213,7 @@ fn language_switch_changes_the_texts() {
     );
 }
 
-/// An in-memory eframe storage.
-#[derive(Default)]
-struct MemStorage(HashMap<String, String>);
-
-impl eframe::Storage for MemStorage {
-    fn get_string(&self, key: &str) -> Option<String> {
-        self.0.get(key).cloned()
-    }
-    fn set_string(&mut self, key: &str, value: String) {
-        self.0.insert(key.to_owned(), value);
-    }
-    fn remove_string(&mut self, key: &str) {
-        self.0.remove(key);
-    }
-    fn flush(&mut self) {}
-}
+use gpu::MemStorage;
 
 #[test]
 fn corrupt_saved_state_falls_back_to_defaults_with_a_message() {
@@ -287,10 +253,4 @@ fn corrupt_saved_state_falls_back_to_defaults_with_a_message() {
         "a message names the lesson: {msgs}"
     );
     h.run();
-}
-
-impl MemStorage {
-    fn set_string_raw(&mut self, key: &str, value: &str) {
-        self.0.insert(key.to_owned(), value.to_owned());
-    }
 }

@@ -8,7 +8,6 @@
 mod common;
 use common as gpu;
 
-use eframe::egui;
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
@@ -26,28 +25,18 @@ fn harness(
     lesson: &str,
     step: Option<usize>,
 ) -> Option<Harness<'static, SteradianApp>> {
-    let rs = gpu::render_state(test)?;
-    let options = Options {
-        lesson: Some(lesson.to_owned()),
-        fresh: true,
-        step,
-        ..Options::default()
-    };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-        .build_eframe(move |cc| SteradianApp::new(cc, options));
-    h.run();
-    Some(h)
+    gpu::app_with(
+        test,
+        Options {
+            lesson: Some(lesson.to_owned()),
+            fresh: true,
+            step,
+            ..Options::default()
+        },
+    )
 }
 
-/// Asserts that a label with exactly this text is shown.
-fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
-    assert!(
-        h.query_all_by_label(text).next().is_some(),
-        "expected a label {text:?} on screen"
-    );
-}
+use gpu::assert_label;
 
 /// The number in the label that starts with `prefix` (`prefix = value unit`).
 fn shown_value(h: &Harness<'_, SteradianApp>, prefix: &str) -> f64 {

@@ -5,38 +5,20 @@
 mod common;
 use common as gpu;
 
-use eframe::egui;
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use steradian::estimate::gallery::{self, Case, CaseJob};
+use steradian_app::SteradianApp;
 use steradian_app::format::readout_text;
 use steradian_app::i18n::Lang;
 use steradian_app::lessons::{self, failures};
-use steradian_app::{Options, SteradianApp};
 
 fn harness(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
-    let rs = gpu::render_state(test)?;
-    let options = Options {
-        lesson: Some(lesson.to_owned()),
-        fresh: true,
-        ..Options::default()
-    };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-        .build_eframe(move |cc| SteradianApp::new(cc, options));
-    h.run();
-    Some(h)
+    gpu::app(test, lesson)
 }
 
-/// Asserts that a label with exactly this text is shown.
-fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
-    assert!(
-        h.query_all_by_label(text).next().is_some(),
-        "expected a label {text:?} on screen"
-    );
-}
+use gpu::assert_label;
 
 fn grid_values(n_theta: usize, n_phi: usize, l0: f64) -> gallery::ThetaPhiGrid {
     gallery::theta_phi_cells(n_theta, n_phi, l0, true).expect("valid grid")

@@ -8,29 +8,17 @@
 mod common;
 use common as gpu;
 
-use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use steradian::estimate::runs::Row;
 use steradian::estimate::study::{self, Spec};
+use steradian_app::SteradianApp;
 use steradian_app::format::number;
 use steradian_app::jobs::Mode;
 use steradian_app::lessons::EstimatorRace;
-use steradian_app::{Options, SteradianApp};
 
 fn harness(test: &str) -> Option<Harness<'static, SteradianApp>> {
-    let rs = gpu::render_state(test)?;
-    let options = Options {
-        lesson: Some("estimator_race".to_owned()),
-        fresh: true,
-        ..Options::default()
-    };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-        .build_eframe(move |cc| SteradianApp::new(cc, options));
-    h.run();
-    Some(h)
+    gpu::app(test, "estimator_race")
 }
 
 fn race<'a>(h: &'a mut Harness<'static, SteradianApp>) -> &'a mut EstimatorRace {

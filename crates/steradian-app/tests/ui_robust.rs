@@ -4,27 +4,15 @@
 mod common;
 use common as gpu;
 
-use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use glam::DVec3;
 use steradian::scene::Scene;
+use steradian_app::SteradianApp;
 use steradian_app::format::readout_text;
-use steradian_app::{Options, SteradianApp};
 
 fn harness(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
-    let rs = gpu::render_state(test)?;
-    let options = Options {
-        lesson: Some(lesson.to_owned()),
-        fresh: true,
-        ..Options::default()
-    };
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 800.0))
-        .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-        .build_eframe(move |cc| SteradianApp::new(cc, options));
-    h.run();
-    Some(h)
+    gpu::app(test, lesson)
 }
 
 /// The open lesson's scene as TOML (the lesson's whole state that a scene sets).

@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::collections::HashMap;
-
 use eframe::egui;
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
@@ -133,22 +131,7 @@ fn every_control_of_every_lesson_swept_to_its_ends_and_random_values() {
     assert!(problems.is_empty(), "non-finite readouts: {problems:#?}");
 }
 
-/// eframe storage in memory.
-#[derive(Default)]
-struct MemStorage(HashMap<String, String>);
-
-impl eframe::Storage for MemStorage {
-    fn get_string(&self, key: &str) -> Option<String> {
-        self.0.get(key).cloned()
-    }
-    fn set_string(&mut self, key: &str, value: String) {
-        self.0.insert(key.to_owned(), value);
-    }
-    fn remove_string(&mut self, key: &str) {
-        self.0.remove(key);
-    }
-    fn flush(&mut self) {}
-}
+use common::MemStorage;
 
 #[test]
 fn empty_and_older_saved_state_load_as_defaults_with_a_message() {

@@ -2,6 +2,9 @@
 //! integral E = ∫_A L max(0, cosθᵢ) |cosθₒ| / r² dA (nested adaptive Gauss–Kronrod 7–15,
 //! the horizon split exactly along every inner line), written here from scratch.
 
+mod quadrature_common;
+use quadrature_common::gk15;
+
 use std::f64::consts::PI;
 use steradian::DVec3;
 use steradian::geometry::{Disk, Receiver, Sphere};
@@ -10,51 +13,6 @@ use steradian::radiometry::{
 };
 
 // ------------------------------------------------------------- the quadrature
-
-const XGK: [f64; 8] = [
-    0.991_455_371_120_812_6,
-    0.949_107_912_342_758_5,
-    0.864_864_423_359_769_1,
-    0.741_531_185_599_394_4,
-    0.586_087_235_467_691_1,
-    0.405_845_151_377_397_2,
-    0.207_784_955_007_898_5,
-    0.0,
-];
-const WGK: [f64; 8] = [
-    0.022_935_322_010_529_22,
-    0.063_092_092_629_978_55,
-    0.104_790_010_322_250_2,
-    0.140_653_259_715_525_9,
-    0.169_004_726_639_267_9,
-    0.190_350_578_064_785_4,
-    0.204_432_940_075_298_9,
-    0.209_482_141_084_727_8,
-];
-const WG: [f64; 4] = [
-    0.129_484_966_168_869_7,
-    0.279_705_391_489_276_7,
-    0.381_830_050_505_118_9,
-    0.417_959_183_673_469_4,
-];
-
-/// (Kronrod 15-point value, |Kronrod − Gauss 7|) on [a, b].
-fn gk15(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
-    let c = 0.5 * (a + b);
-    let h = 0.5 * (b - a);
-    let fc = f(c);
-    let mut k = WGK[7] * fc;
-    let mut g = WG[3] * fc;
-    for i in 0..7 {
-        let x = h * XGK[i];
-        let s = f(c - x) + f(c + x);
-        k += WGK[i] * s;
-        if i % 2 == 1 {
-            g += WG[i / 2] * s;
-        }
-    }
-    (k * h, ((k - g) * h).abs())
-}
 
 /// ∫ f over [a, b] split at the interior `breaks`, to a relative tolerance `rel`:
 /// globally adaptive (the subinterval with the largest error estimate is bisected until
@@ -69,7 +27,7 @@ fn integrate(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64, breaks: &[f64], rel:
     let mut parts: Vec<(f64, f64, f64, f64)> = pts
         .windows(2)
         .map(|w| {
-            let (k, e) = gk15(f, w[0], w[1]);
+            let (k, e) = gk15(&mut *f, w[0], w[1]);
             (w[0], w[1], k, e)
         })
         .collect();
@@ -89,8 +47,8 @@ fn integrate(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64, breaks: &[f64], rel:
         if mid <= lo || mid >= hi {
             return total;
         }
-        let (k1, e1) = gk15(f, lo, mid);
-        let (k2, e2) = gk15(f, mid, hi);
+        let (k1, e1) = gk15(&mut *f, lo, mid);
+        let (k2, e2) = gk15(&mut *f, mid, hi);
         parts.push((lo, mid, k1, e1));
         parts.push((mid, hi, k2, e2));
     }

@@ -5,6 +5,9 @@
 
 #![allow(clippy::unwrap_used)] // test inputs are constants known to be valid
 
+mod quadrature_common;
+use quadrature_common::gk15;
+
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use steradian::DVec3;
 use steradian::geometry::{Disk, Polygon, Rectangle, Sphere, Triangle};
@@ -15,50 +18,6 @@ fn rel(got: f64, want: f64) -> f64 {
 }
 
 // ---------------------------------------------------------------- quadrature
-
-/// Gauss–Kronrod 7/15 nodes and weights (Piessens et al., QUADPACK).
-const XGK: [f64; 8] = [
-    0.991_455_371_120_812_6,
-    0.949_107_912_342_758_5,
-    0.864_864_423_359_769_1,
-    0.741_531_185_599_394_4,
-    0.586_087_235_467_691_1,
-    0.405_845_151_377_397_2,
-    0.207_784_955_007_898_5,
-    0.0,
-];
-const WGK: [f64; 8] = [
-    0.022_935_322_010_529_22,
-    0.063_092_092_629_978_55,
-    0.104_790_010_322_250_2,
-    0.140_653_259_715_525_9,
-    0.169_004_726_639_267_9,
-    0.190_350_578_064_785_4,
-    0.204_432_940_075_298_9,
-    0.209_482_141_084_727_8,
-];
-const WG: [f64; 4] = [
-    0.129_484_966_168_869_7,
-    0.279_705_391_489_276_7,
-    0.381_830_050_505_118_9,
-    0.417_959_183_673_469_4,
-];
-
-fn gk15(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
-    let c = 0.5 * (a + b);
-    let h = 0.5 * (b - a);
-    let fc = f(c);
-    let mut k = WGK[7] * fc;
-    let mut g = WG[3] * fc;
-    for i in 0..7 {
-        let s = f(c - h * XGK[i]) + f(c + h * XGK[i]);
-        k += WGK[i] * s;
-        if i % 2 == 1 {
-            g += WG[i / 2] * s;
-        }
-    }
-    (k * h, (k - g).abs() * h)
-}
 
 /// Adaptive Gauss–Kronrod on the pieces `pts[i]..pts[i+1]`: a piece is split until its
 /// Kronrod–Gauss difference is below its share (by length) of `rel`·|I| (the Kronrod

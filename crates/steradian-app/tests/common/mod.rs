@@ -28,3 +28,74 @@ pub fn render_state(test: &str) -> Option<egui_wgpu::RenderState> {
     eprintln!("{test}: SKIPPED, no wgpu adapter (install mesa-vulkan-drivers for lavapipe)");
     None
 }
+
+// Not every UI test file uses every helper below (projection.rs only needs the render
+// state), hence the module-wide allowance for the items a file leaves unused.
+#[allow(dead_code)]
+mod app {
+    use std::collections::HashMap;
+
+    use eframe::egui;
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable as _;
+    use steradian_app::{Options, SteradianApp};
+
+    /// The app at 1280×800 on the wgpu renderer with these options, after its first
+    /// frames have run; `None` when no adapter is available outside CI.
+    pub fn app_with(test: &str, options: Options) -> Option<Harness<'static, SteradianApp>> {
+        let rs = super::render_state(test)?;
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(1280.0, 800.0))
+            .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+            .build_eframe(move |cc| SteradianApp::new(cc, options));
+        h.run();
+        Some(h)
+    }
+
+    /// The app opened on `lesson` (its registry id) with fresh state.
+    pub fn app(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
+        app_with(
+            test,
+            Options {
+                lesson: Some(lesson.to_owned()),
+                fresh: true,
+                ..Options::default()
+            },
+        )
+    }
+
+    /// Asserts that a label with exactly this text is shown.
+    pub fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
+        assert!(
+            h.query_all_by_label(text).next().is_some(),
+            "expected a label {text:?} on screen"
+        );
+    }
+
+    /// An in-memory eframe storage.
+    #[derive(Default)]
+    pub struct MemStorage(pub HashMap<String, String>);
+
+    impl MemStorage {
+        /// Stores `value` under `key` as it is (for corrupt or older saved state).
+        pub fn set_string_raw(&mut self, key: &str, value: &str) {
+            self.0.insert(key.to_owned(), value.to_owned());
+        }
+    }
+
+    impl eframe::Storage for MemStorage {
+        fn get_string(&self, key: &str) -> Option<String> {
+            self.0.get(key).cloned()
+        }
+        fn set_string(&mut self, key: &str, value: String) {
+            self.0.insert(key.to_owned(), value);
+        }
+        fn remove_string(&mut self, key: &str) {
+            self.0.remove(key);
+        }
+        fn flush(&mut self) {}
+    }
+}
+
+#[allow(unused_imports)]
+pub use app::{MemStorage, app, app_with, assert_label};
