@@ -167,6 +167,10 @@ impl Receiver {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Triangle {
     vertices: [DVec3; 3],
+    /// unit((v₁−v₀)×(v₂−v₀)), computed once in `new`.
+    normal: DVec3,
+    /// ½|(v₁−v₀)×(v₂−v₀)|, computed once in `new`.
+    area: f64,
 }
 
 impl Triangle {
@@ -190,8 +194,12 @@ impl Triangle {
         if c <= COLLINEAR_TOLERANCE * longest * longest {
             return Err(Error::invalid("vertices", "collinear (zero area)"));
         }
-        area_in_range("vertices", 0.5 * c / f / f)?;
-        Ok(Self { vertices })
+        let area = area_in_range("vertices", 0.5 * c / f / f)?;
+        Ok(Self {
+            vertices,
+            normal: e1.cross(e2).normalize(),
+            area,
+        })
     }
 
     /// The three vertices.
@@ -203,17 +211,13 @@ impl Triangle {
     /// The unit right-hand normal, unit((v₁−v₀)×(v₂−v₀)).
     #[must_use]
     pub fn normal(&self) -> DVec3 {
-        let [a, b, c] = self.vertices;
-        let (e1, e2, _) = scaled_edges(a, b, c);
-        e1.cross(e2).normalize()
+        self.normal
     }
 
     /// The area ½|(v₁−v₀)×(v₂−v₀)|, computed on exactly rescaled edges (no underflow).
     #[must_use]
     pub fn area(&self) -> f64 {
-        let [a, b, c] = self.vertices;
-        let (e1, e2, f) = scaled_edges(a, b, c);
-        0.5 * e1.cross(e2).length() / f / f
+        self.area
     }
 }
 
@@ -331,6 +335,10 @@ impl Polygon {
 pub struct Rectangle {
     corner: DVec3,
     edges: [DVec3; 2],
+    /// unit(e₁×e₂), computed once in `new`.
+    normal: DVec3,
+    /// |e₁||e₂|, computed once in `new`.
+    area: f64,
 }
 
 impl Rectangle {
@@ -353,8 +361,13 @@ impl Rectangle {
         if (edges[0] / l1).dot(edges[1] / l2).abs() > PERPENDICULAR_TOLERANCE {
             return Err(Error::invalid("edges", "not perpendicular"));
         }
-        area_in_range("edges", l1 * l2)?;
-        Ok(Self { corner, edges })
+        let area = area_in_range("edges", l1 * l2)?;
+        Ok(Self {
+            corner,
+            edges,
+            normal: (edges[0] / l1).cross(edges[1] / l2).normalize(),
+            area,
+        })
     }
 
     /// The corner.
@@ -384,16 +397,13 @@ impl Rectangle {
     /// The unit right-hand normal unit(e₁×e₂).
     #[must_use]
     pub fn normal(&self) -> DVec3 {
-        let [a, b] = self.edges;
-        (a / robust_length(a))
-            .cross(b / robust_length(b))
-            .normalize()
+        self.normal
     }
 
     /// The area |e₁||e₂|.
     #[must_use]
     pub fn area(&self) -> f64 {
-        robust_length(self.edges[0]) * robust_length(self.edges[1])
+        self.area
     }
 }
 
