@@ -39,7 +39,10 @@ impl AreaSample {
     /// The geometry term of the area estimator seen from a one-sided receiver at `p`
     /// with unit normal `n`, for a two-sided emitter: G = max(0, cosθᵢ) |cosθₒ| / R²,
     /// where cosθᵢ = n·ω, cosθₒ = normal·ω, ω = (point − p)/R. 0 when R = 0 or R
-    /// overflows; rescaled when R⁴ would overflow or underflow.
+    /// overflows; rescaled when R⁴ would overflow or underflow. For R below ~1e-154
+    /// (a sample point touching the receiver) the true G can exceed `f64::MAX`, and +∞
+    /// is then its correctly rounded value; the estimators count such a sample as a
+    /// zero-pdf one instead of returning +∞ (TESTING.md, findings 18 and 26).
     #[must_use]
     pub fn geometry_term(&self, p: DVec3, n: DVec3) -> f64 {
         let d = self.point - p;
