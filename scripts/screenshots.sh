@@ -25,8 +25,14 @@ status=0
 for id in "${lessons[@]}"; do
   png="$out/$id.png"
   rm -f "$png"
+  # Lessons that sample or compute are shown running (`--run`) after 90 frames, so that
+  # the picture shows samples and curves, not the empty start state.
+  extra=(--exit-after-frames 20)
+  case $id in
+    irradiance | rectangle_light | failures) extra=(--run --exit-after-frames 90) ;;
+  esac
   DISPLAY=$display XDG_RUNTIME_DIR=$runtime "$bin" --fresh --lesson "$id" \
-    --screenshot "$png" --exit-after-frames 20 --size 1280x800 >/dev/null 2>&1 &
+    --screenshot "$png" "${extra[@]}" --size 1280x800 >/dev/null 2>&1 &
   app=$!
   # The app exits by itself after the capture; under Xvfb + lavapipe the driver's
   # teardown can stall, so stop it once the PNG is there.

@@ -56,8 +56,8 @@ impl eframe::App for Measure {
                 if let Some(k) = self.runs {
                     r.config.runs = k;
                 }
+                steradian_app::lessons::Lesson::start_run(r, ui.ctx());
             }
-            steradian_app::lessons::start_race_at_launch();
         }
         let t0 = std::time::Instant::now();
         eframe::App::ui(&mut self.app, ui, frame);

@@ -58,6 +58,9 @@ pub struct Options {
     pub fresh: bool,
     /// Print frame-time statistics at exit.
     pub frame_stats: bool,
+    /// Start the open lesson's run on the first frame ([`Lesson::start_run`]: sampling,
+    /// the race, the selected gallery case); `--run`, web `?run`.
+    pub run: bool,
 }
 
 /// Frame-time statistics of the UI pass (layout; measured in `ui`).
@@ -590,6 +593,10 @@ impl eframe::App for SteradianApp {
             // A link outside the canvas changes the hash without an input event: look
             // again a few times a second.
             ctx.request_repaint_after(std::time::Duration::from_millis(250));
+        }
+        if self.options.run {
+            self.options.run = false;
+            self.lessons[self.current].start_run(&ctx);
         }
         let lang = self.settings.lang;
         let cx = Cx {

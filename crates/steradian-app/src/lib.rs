@@ -45,15 +45,16 @@ pub fn start() {
             return;
         };
         // `?run`: start the open lesson's run at launch, as the desktop's `--run` does.
-        if web::has_flag("run") {
-            lessons::start_race_at_launch();
-        }
+        let app_options = Options {
+            run: web::has_flag("run"),
+            ..Options::default()
+        };
         let options = eframe::WebOptions::default();
         let _ = eframe::WebRunner::new()
             .start(
                 canvas,
                 options,
-                Box::new(|cc| Ok(Box::new(SteradianApp::new(cc, Options::default())))),
+                Box::new(move |cc| Ok(Box::new(SteradianApp::new(cc, app_options)))),
             )
             .await;
     });

@@ -6,8 +6,9 @@
 //! ```
 //! `--screenshot PATH --exit-after-frames N` runs N frames, saves a PNG of the window and
 //! exits (used by `scripts/screenshots.sh`). `--fresh` ignores the saved state. `--run`
-//! starts the open lesson's run at launch (the estimator race; it prints a summary line
-//! when done: `scripts/race_chart.sh` waits for it).
+//! starts the open lesson's run at launch: sampling in the irradiance and rectangle-light
+//! lessons, the selected failure case, or the estimator race (which prints a summary
+//! line when done: `scripts/race_chart.sh` waits for it).
 #![forbid(unsafe_code)]
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -44,7 +45,7 @@ fn parse_args() -> Result<(steradian_app::Options, [f32; 2]), String> {
             }
             "--fresh" => o.fresh = true,
             "--frame-stats" => o.frame_stats = true,
-            "--run" => steradian_app::lessons::start_race_at_launch(),
+            "--run" => o.run = true,
             "--help" | "-h" => {
                 return Err(
                     "usage: steradian-app [--lesson ID] [--step N] [--screenshot PATH] \

@@ -376,3 +376,46 @@ fn sampled_directions_render_snapshots() {
     }
     assert!(failures.is_empty(), "snapshot differences: {failures:#?}");
 }
+
+#[test]
+fn run_option_starts_sampling_in_the_open_lesson_and_only_with_it() {
+    for (lesson, ask) in [
+        ("irradiance", true),
+        ("irradiance", false),
+        ("rectangle_light", true),
+        ("rectangle_light", false),
+    ] {
+        let Some(mut h) = gpu::app_launch("run_option", lesson, ask) else {
+            return;
+        };
+        for _ in 0..4 {
+            h.step();
+        }
+        let (running, count, per_frame) = if lesson == "irradiance" {
+            let l = irradiance(&mut h);
+            (
+                l.running,
+                l.estimate().map_or(0, |e| e.count()),
+                u64::from(l.settings.per_frame),
+            )
+        } else {
+            let l = rectangle(&mut h);
+            (
+                l.running,
+                l.estimate(0).map_or(0, |e| e.count()),
+                u64::from(l.settings.per_frame),
+            )
+        };
+        assert_eq!(running, ask, "{lesson}: running with run = {ask}");
+        if ask {
+            // Whole batches from the first frame on (egui may run more than one pass
+            // per harness step, so the number of batches is not the number of steps).
+            assert!(
+                count >= 4 * per_frame && count.is_multiple_of(per_frame),
+                "{lesson}: {count} samples after four frames, {per_frame} a frame"
+            );
+        } else {
+            assert_eq!(count, 0, "{lesson}: no samples without run");
+        }
+    }
+}

@@ -280,3 +280,24 @@ fn a_heavy_case_is_spread_over_frames_with_progress() {
         "a progress bar is shown while the curves are computed"
     );
 }
+
+#[test]
+fn run_option_computes_the_selected_case_at_launch() {
+    for ask in [true, false] {
+        let Some(mut h) = gpu::app_launch("failures_run_option", "failures", ask) else {
+            return;
+        };
+        h.step();
+        h.step();
+        let l = h
+            .state_mut()
+            .lesson_as::<failures::Failures>()
+            .expect("the gallery");
+        assert_eq!(l.job().is_some(), ask, "a job only with run = {ask}");
+        if ask {
+            let job = l.job().expect("started").as_ref().expect("no error");
+            assert_eq!(job.case(), l.case(), "the selected case (the default)");
+            assert!(job.progress() > 0.0, "work done in the first frames");
+        }
+    }
+}

@@ -200,3 +200,23 @@ fn a_preset_from_the_menu_feeds_the_race() {
     let ids: Vec<_> = r.selected().iter().map(|s| s.estimator).collect();
     assert!(!ids.is_empty(), "studies for the disk");
 }
+
+#[test]
+fn run_option_starts_the_race_at_launch() {
+    let Some(mut h) = gpu::app_launch("race_run_option", "estimator_race", true) else {
+        return;
+    };
+    h.step();
+    h.step();
+    let r = race(&mut h);
+    assert!(
+        r.is_running() || r.is_finished(),
+        "started on the first frame"
+    );
+    r.stop();
+    h.step();
+    assert!(
+        race(&mut h).is_stopped() || race(&mut h).is_finished(),
+        "stopped"
+    );
+}

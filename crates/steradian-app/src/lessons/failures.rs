@@ -564,6 +564,12 @@ impl Lesson for Failures {
     fn save(&self, storage: &mut dyn eframe::Storage) {
         super::save_state(storage, self.id(), self);
     }
+    /// Computes the selected case from the beginning, as clicking it does.
+    fn start_run(&mut self, ctx: &egui::Context) -> bool {
+        self.select(self.case());
+        ctx.request_repaint();
+        true
+    }
     fn as_any_mut(&mut self) -> &mut dyn Any {
         self
     }

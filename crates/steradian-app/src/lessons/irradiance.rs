@@ -606,6 +606,14 @@ impl Lesson for Irradiance {
     fn save(&self, storage: &mut dyn eframe::Storage) {
         super::save_state(storage, self.id(), &self.settings);
     }
+    /// Takes samples every frame, as the run button does.
+    fn start_run(&mut self, ctx: &egui::Context) -> bool {
+        // A new run (changed settings) starts paused: build it first.
+        self.ensure();
+        self.running = true;
+        ctx.request_repaint();
+        true
+    }
     fn as_any_mut(&mut self) -> &mut dyn Any {
         self
     }

@@ -25,9 +25,7 @@ pub use failures::Failures;
 pub use footprint::Footprint;
 pub use irradiance::Irradiance;
 pub use plane_angle::PlaneAngle;
-pub use race::{
-    EstimatorRace, RaceConfig, Study as RaceStudy, start_at_launch as start_race_at_launch,
-};
+pub use race::{EstimatorRace, RaceConfig, Study as RaceStudy};
 pub use rectangle_light::RectangleLight;
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
@@ -84,6 +82,13 @@ pub trait Lesson {
     /// The lesson's current scene, for saving to TOML.
     fn scene(&self) -> Option<steradian::Result<Scene>> {
         None
+    }
+    /// Starts the lesson's run as its run button does (sampling, the race, the selected
+    /// gallery case): the app calls it for the open lesson on the first frame when asked
+    /// to (`--run`, web `?run`). False when the lesson has nothing to run.
+    fn start_run(&mut self, ctx: &egui::Context) -> bool {
+        let _ = ctx;
+        false
     }
     /// For tests and the app: downcasting to the concrete lesson.
     fn as_any_mut(&mut self) -> &mut dyn Any;

@@ -8,7 +8,6 @@
 
 use std::any::Any;
 use std::fmt::Write as _;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use eframe::egui::{self, Color32};
@@ -35,15 +34,6 @@ pub const DEFAULT_ESTIMATORS: [EstimatorKind; 4] = [
     EstimatorKind::SolidAngle,
     EstimatorKind::ProjectedSolidAngle,
 ];
-
-/// Set by the desktop binary's `--run`: the race starts when the lesson is first shown.
-static START_AT_LAUNCH: AtomicBool = AtomicBool::new(false);
-
-/// Starts the race the first time the lesson is shown (the binary's `--run`); when it
-/// ends the desktop build prints one summary line on stdout.
-pub fn start_at_launch() {
-    START_AT_LAUNCH.store(true, Ordering::Relaxed);
-}
 
 /// What the race runs (persisted).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -827,10 +817,6 @@ impl Lesson for EstimatorRace {
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
-        if START_AT_LAUNCH.swap(false, Ordering::Relaxed) {
-            self.autostart = true;
-            self.start(ui.ctx());
-        }
         let t_start = web_time::Instant::now();
         self.pixels_per_point = ui.ctx().pixels_per_point();
         self.poll();
@@ -990,6 +976,13 @@ impl Lesson for EstimatorRace {
     }
     fn scene(&self) -> Option<steradian::Result<Scene>> {
         Some(self.scene.clone())
+    }
+    /// Starts the race; when a race started this way ends, the desktop build prints one
+    /// summary line on stdout (`scripts/race_chart.sh` reads it).
+    fn start_run(&mut self, ctx: &egui::Context) -> bool {
+        self.autostart = true;
+        self.start(ctx);
+        true
     }
     fn as_any_mut(&mut self) -> &mut dyn Any {
         self

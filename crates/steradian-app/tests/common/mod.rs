@@ -43,13 +43,39 @@ mod app {
     /// The app at 1280×800 on the wgpu renderer with these options, after its first
     /// frames have run; `None` when no adapter is available outside CI.
     pub fn app_with(test: &str, options: Options) -> Option<Harness<'static, SteradianApp>> {
-        let rs = super::render_state(test)?;
-        let mut h = Harness::builder()
-            .with_size(egui::vec2(1280.0, 800.0))
-            .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
-            .build_eframe(move |cc| SteradianApp::new(cc, options));
+        let mut h = app_unrun(test, options)?;
         h.run();
         Some(h)
+    }
+
+    /// The app as [`app_with`] builds it, before any frame has run (for a lesson that
+    /// keeps asking for frames, where `Harness::run` would not settle).
+    pub fn app_unrun(test: &str, options: Options) -> Option<Harness<'static, SteradianApp>> {
+        let rs = super::render_state(test)?;
+        Some(
+            Harness::builder()
+                .with_size(egui::vec2(1280.0, 800.0))
+                .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
+                .build_eframe(move |cc| SteradianApp::new(cc, options)),
+        )
+    }
+
+    /// The app opened on `lesson` with fresh state and `run` (the `--run` option), before
+    /// any frame has run.
+    pub fn app_launch(
+        test: &str,
+        lesson: &str,
+        run: bool,
+    ) -> Option<Harness<'static, SteradianApp>> {
+        app_unrun(
+            test,
+            Options {
+                lesson: Some(lesson.to_owned()),
+                fresh: true,
+                run,
+                ..Options::default()
+            },
+        )
     }
 
     /// The app opened on `lesson` (its registry id) with fresh state.
@@ -98,4 +124,4 @@ mod app {
 }
 
 #[allow(unused_imports)]
-pub use app::{MemStorage, app, app_with, assert_label};
+pub use app::{MemStorage, app, app_launch, app_unrun, app_with, assert_label};
