@@ -395,36 +395,45 @@ pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Resul
         });
     }
     let mut job = ConvergeJob::new(work, reference, vec![samples], runs)?;
-    let mut var_sum = 0.0;
-    // Variance per sample: from the row's standard error, s² = N·se².
     job.step(u64::MAX)?;
     let row = job
         .rows()
         .first()
         .copied()
         .ok_or_else(|| Error::invalid("--samples", "no samples were run"))?;
-    var_sum += row.std_error * row.std_error * samples as f64;
-    let ns = row.seconds * 1e9 / (samples as f64 * f64::from(runs));
+    Ok(sampled_figures(&row, runs, reference, target))
+}
+
+/// The comparison figures of a Monte Carlo row of `runs` runs of N = `row.samples`:
+/// variance per sample s² = N·se² (from the row's standard error of one run), ns per
+/// sample = seconds·1e9/(N·runs), efficiency 1/(s²·t), and the time to a standard error
+/// of `target` = s²/target²·t (ms), `None` when the mean's bias exceeds
+/// target + 4·se/√runs (a biased estimator never gets there).
+pub(super) fn sampled_figures(row: &Row, runs: u32, reference: f64, target: f64) -> CompareRow {
+    let runs = runs.max(1);
+    let n = row.samples as f64;
+    let var = row.std_error * row.std_error * n;
+    let ns = row.seconds * 1e9 / (n * f64::from(runs));
     let se_of_mean = row.std_error / f64::from(runs).sqrt();
     let bias = (row.mean - reference).abs();
     let ms = if bias > target + 4.0 * se_of_mean {
         None
     } else {
-        Some(var_sum / (target * target) * ns * 1e-6)
+        Some(var / (target * target) * ns * 1e-6)
     };
-    Ok(CompareRow {
+    CompareRow {
         mean: row.mean,
         rmse: row.rmse,
-        variance_per_sample: var_sum,
+        variance_per_sample: var,
         ns_per_sample: ns,
-        efficiency: efficiency(var_sum, ns),
+        efficiency: efficiency(var, ns),
         ms_to_rel_1e3: ms,
         nonfinite: row.nonfinite,
-    })
+    }
 }
 
 /// 1 / (variance × seconds per sample); +∞ is reported as `f64::MAX` so it stays printable.
-fn efficiency(var: f64, ns: f64) -> f64 {
+pub(super) fn efficiency(var: f64, ns: f64) -> f64 {
     let e = 1.0 / (var * ns * 1e-9);
     if e.is_finite() { e } else { f64::MAX }
 }

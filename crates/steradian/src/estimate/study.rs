@@ -2,7 +2,10 @@
 //! The CLI's `converge` / `compare` and the app's charts call exactly these.
 
 use super::estimators::{EstimatorKind, build_quadrature, build_sample_estimator};
-use super::runs::{CompareRow, ConvergeJob, PointSource, Row, Work, compare_one, levels};
+use super::runs::{
+    CompareRow, ConvergeJob, PointSource, Row, Work, compare_one, efficiency, levels,
+    sampled_figures,
+};
 use crate::error::{Error, Result};
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
@@ -424,31 +427,7 @@ pub fn figures(kind: EstimatorKind, rows: &[Row], reference: f64, runs: u32) -> 
             nonfinite: 0,
         });
     }
-    let runs = runs.max(1);
-    let var = row.std_error * row.std_error * n;
-    let ns = row.seconds * 1e9 / (n * f64::from(runs));
-    let se_of_mean = row.std_error / f64::from(runs).sqrt();
-    let bias = (row.mean - reference).abs();
-    let ms = if bias > target + 4.0 * se_of_mean {
-        None
-    } else {
-        Some(var / (target * target) * ns * 1e-6)
-    };
-    Some(CompareRow {
-        mean: row.mean,
-        rmse: row.rmse,
-        variance_per_sample: var,
-        ns_per_sample: ns,
-        efficiency: efficiency(var, ns),
-        ms_to_rel_1e3: ms,
-        nonfinite: row.nonfinite,
-    })
-}
-
-/// 1 / (variance × seconds per sample); +∞ is reported as `f64::MAX` (as in [`compare`]).
-fn efficiency(var: f64, ns: f64) -> f64 {
-    let e = 1.0 / (var * ns * 1e-9);
-    if e.is_finite() { e } else { f64::MAX }
+    Some(sampled_figures(&row, runs, reference, target))
 }
 
 /// Cumulative compute time of a study's rows: element i is the sum of the seconds of
