@@ -11,6 +11,8 @@
 #![allow(clippy::unwrap_used, clippy::float_cmp, clippy::too_many_lines)]
 
 mod common;
+#[path = "oracle/occlusion.rs"]
+mod occlusion;
 
 use common::{rel_err, repo_root, steradian};
 use serde_json::Value;

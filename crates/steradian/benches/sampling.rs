@@ -1,8 +1,12 @@
 //! Per-sample cost of the main estimators on the anchor scene: irradiance at the origin
 //! (normal +Z) from the L = 1 unit square centred at (0, 0, 1), facing down.
+//!
+//! Points: 2¹⁶ distinct pseudo-random points per iteration, so that the branch
+//! predictor cannot learn the hits and misses of a small fixed set (with 1024 fixed
+//! points it did: the cosine + hit kernel read 15.1 ns, and 27.4 ns with fresh points).
 #![allow(clippy::unwrap_used, clippy::type_complexity)] // tests unwrap known-good shapes
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use steradian::DVec3;
 use steradian::geometry::{Rectangle, Triangle};
@@ -12,7 +16,7 @@ use steradian::sampling::spherical_rectangle::SphericalRectangle;
 use steradian::sampling::spherical_triangle::SphericalTriangle;
 use steradian::sampling::warps::sample_cosine_hemisphere;
 
-const N: usize = 1024;
+const N: usize = 1 << 16;
 
 /// Fixed pseudo-random u in [0, 1)² (a tiny LCG, so the bench measures the sampler).
 fn points() -> Vec<[f64; 2]> {
@@ -29,7 +33,8 @@ fn points() -> Vec<[f64; 2]> {
 fn bench(c: &mut Criterion) {
     let u = points();
     let rect = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::X, DVec3::Y]).unwrap();
-    let mut g = c.benchmark_group("unit square at h=1, per 1024 samples");
+    let mut g = c.benchmark_group("unit square at h=1, per 2^16 samples");
+    g.throughput(Throughput::Elements(N as u64));
     g.bench_function("cosine + ray/rectangle hit", |b| {
         b.iter(|| {
             let mut sum = 0.0;

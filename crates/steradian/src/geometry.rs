@@ -10,6 +10,8 @@ use crate::error::{Error, Result, finite, finite_vec};
 use crate::math::scale_of;
 use glam::DVec3;
 
+pub use crate::shape_methods::ShapeKind;
+
 /// Relative tolerance for planarity of polygons (distance of a vertex from the
 /// polygon's plane over the polygon's diameter).
 pub const PLANARITY_TOLERANCE: f64 = 1e-9;
@@ -516,14 +518,8 @@ pub enum Shape {
 impl Shape {
     /// The scene-file name of the shape: `triangle`, `polygon`, `rectangle`, `disk`, `sphere`.
     #[must_use]
-    pub fn name(&self) -> &'static str {
-        match self {
-            Self::Triangle(_) => "triangle",
-            Self::Polygon(_) => "polygon",
-            Self::Rectangle(_) => "rectangle",
-            Self::Disk(_) => "disk",
-            Self::Sphere(_) => "sphere",
-        }
+    pub const fn name(&self) -> &'static str {
+        self.kind().name()
     }
 
     /// The vertices of a polygonal shape (triangle, polygon, rectangle) in order;
@@ -565,86 +561,5 @@ impl Shape {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn polygon_rejects_pentagram_and_concave() {
-        let star: Vec<DVec3> = (0..5)
-            .map(|k| {
-                let a = f64::from(k) * 4.0 * std::f64::consts::PI / 5.0;
-                DVec3::new(a.cos_p(), a.sin_p(), 0.0)
-            })
-            .collect();
-        let e = Polygon::new(star).unwrap_err();
-        assert_eq!(e.to_string(), "vertices: self-intersecting", "pentagram");
-        let concave = vec![
-            DVec3::new(0.0, 0.0, 0.0),
-            DVec3::new(2.0, 0.0, 0.0),
-            DVec3::new(1.0, 0.5, 0.0),
-            DVec3::new(2.0, 2.0, 0.0),
-            DVec3::new(0.0, 2.0, 0.0),
-        ];
-        let e = Polygon::new(concave).unwrap_err();
-        assert!(e.to_string().starts_with("vertices: not convex"), "{e}");
-    }
-
-    #[test]
-    fn polygon_normal_follows_order_and_area_is_right() {
-        let sq = vec![
-            DVec3::new(0.0, 0.0, 1.0),
-            DVec3::new(2.0, 0.0, 1.0),
-            DVec3::new(2.0, 3.0, 1.0),
-            DVec3::new(0.0, 3.0, 1.0),
-        ];
-        let p = Polygon::new(sq.clone()).unwrap();
-        assert!((p.normal() - DVec3::Z).length() < 1e-15, "ccw normal is +z");
-        assert!((p.area() - 6.0).abs() < 1e-14, "area 2x3");
-        let rev: Vec<DVec3> = sq.into_iter().rev().collect();
-        let q = Polygon::new(rev).unwrap();
-        assert!((q.normal() + DVec3::Z).length() < 1e-15, "cw normal is -z");
-    }
-
-    #[test]
-    fn rejects_bad_inputs_with_field_names() {
-        assert_eq!(
-            Disk::new(DVec3::ZERO, DVec3::Z, 0.0)
-                .unwrap_err()
-                .to_string(),
-            "radius: must be > 0 (got 0)"
-        );
-        assert_eq!(
-            Sphere::new(DVec3::new(f64::NAN, 0.0, 0.0), 1.0)
-                .unwrap_err()
-                .field(),
-            "center"
-        );
-        assert_eq!(
-            Receiver::new(DVec3::ZERO, DVec3::ZERO)
-                .unwrap_err()
-                .to_string(),
-            "normal: must be non-zero"
-        );
-        assert!(
-            Triangle::new([DVec3::ZERO, DVec3::X, 2.0 * DVec3::X]).is_err(),
-            "collinear"
-        );
-        assert!(
-            Rectangle::new(DVec3::ZERO, [DVec3::X, DVec3::new(1.0, 1.0, 0.0)]).is_err(),
-            "not perpendicular"
-        );
-        let nonplanar = vec![
-            DVec3::new(0.0, 0.0, 0.0),
-            DVec3::new(1.0, 0.0, 0.0),
-            DVec3::new(1.0, 1.0, 0.1),
-            DVec3::new(0.0, 1.0, 0.0),
-        ];
-        assert!(
-            Polygon::new(nonplanar)
-                .unwrap_err()
-                .to_string()
-                .contains("not planar"),
-            "non-planar quad"
-        );
-    }
-}
+#[path = "geometry_tests.rs"]
+mod tests;

@@ -61,10 +61,10 @@ macro_rules! impl_real {
                 <$t>::sqrt(self)
             }
             fn atan(self) -> Self {
-                <$t>::atan(self)
+                crate::math::Portable::atan_p(self)
             }
             fn acos(self) -> Self {
-                <$t>::acos(self)
+                crate::math::Portable::acos_p(self)
             }
             fn abs(self) -> Self {
                 <$t>::abs(self)

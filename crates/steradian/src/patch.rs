@@ -1,5 +1,5 @@
-//! Patches: the small-patch approximation ω ≈ dA cosθ / r² (lecture Fig. 3) and the
-//! spherical (θ, φ) patch of the lecture's Fig. 5.
+//! Patches: the small-patch approximation ω ≈ dA cosθ / r² (the lecture's Fig. 3, preset `fig3_small_patch`) and the
+//! spherical (θ, φ) patch of the lecture's Fig. 5 (preset `fig5_spherical_patch`).
 //!
 //! * A small flat patch of area dA at distance r, whose normal makes the angle θ with
 //!   the line of sight, subtends ω ≈ dA cosθ / r² steradians. The approximation
@@ -257,7 +257,7 @@ pub fn disk_patch(radius: f64, distance: f64, tilt: f64) -> Result<SmallPatch> {
 
 /// The footprint dA = r² dω / cosθ that a thin cone of directions dω (sr) from P cuts
 /// from a plane at distance r along the cone's axis, tilted so that its normal makes
-/// the angle θ with the axis (lecture Fig. 4): the inverse of the small-patch form.
+/// the angle θ with the axis (the lecture's Fig. 4, preset `fig4_footprint`): the inverse of the small-patch form.
 /// Units: `distance` in any length unit, the area in that unit squared. Valid for a
 /// small dω (the cone's footprint is then a small ellipse of area r² dω / cosθ).
 ///

@@ -1,4 +1,4 @@
-//! Plane angles (lecture Fig. 1): θ = s / r, and the angle a 2-D curve subtends at a
+//! Plane angles (the lecture's Fig. 1): θ = s / r, and the angle a 2-D curve subtends at a
 //! point P — the length of its radial projection onto the unit circle around P.
 //!
 //! Two measures of a polyline C = (q₀, q₁, …, qₘ) seen from P are provided:
@@ -67,7 +67,7 @@ pub fn segment_angle(p: DVec2, a: DVec2, b: DVec2) -> f64 {
 ///
 /// ```
 /// use steradian::plane_angle::polyline;
-/// use glam::DVec2;
+/// use steradian::DVec2;
 /// // A segment of length 2 seen from distance 1 on its bisector: 2·atan(1) = π/2.
 /// let s = polyline(DVec2::ZERO, &[DVec2::new(-1.0, 1.0), DVec2::new(1.0, 1.0)]).unwrap();
 /// assert!((s.covered - std::f64::consts::FRAC_PI_2).abs() < 1e-15);

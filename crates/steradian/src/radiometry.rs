@@ -104,6 +104,15 @@ impl Sky {
     }
 }
 
+#[path = "radiometry_disk.rs"]
+mod disk;
+pub use disk::disk_irradiance;
+#[path = "radiometry_polygon.rs"]
+mod polygon;
+#[cfg(test)]
+use polygon::{angle_from, exact_rescale};
+pub use polygon::{clip_to_horizon, polygon_irradiance, rectangle_irradiance};
+
 /// The largest radiance an emitter or a sky accepts (W m⁻² sr⁻¹): far beyond any
 /// physical source (the Sun's is ≈ 2e7), and small enough that sums and products with
 /// π, 2π and the weights of the estimators never overflow.
@@ -196,247 +205,6 @@ pub fn sky_irradiance(sky: &Sky) -> f64 {
     }
 }
 
-/// A power of two k with k·s in [2⁻⁵⁰, 2⁵⁰] for a positive finite scale s (1 when s is
-/// already moderate), so that products of coordinates neither overflow nor underflow.
-/// Multiplying by a power of two is exact.
-fn exact_rescale(s: f64) -> f64 {
-    if (1e-100..=1e100).contains(&s) {
-        1.0
-    } else {
-        let e = s.log2_p().round().clamp(-1000.0, 1000.0) as i32;
-        // 2^(-e) in two halves, each a normal number.
-        let half = -e / 2;
-        2.0_f64.powi(half) * 2.0_f64.powi(-e - half)
-    }
-}
-
-/// atan2(y, x) for y ≥ 0 (an angle in [0, π]) through one `atan` of a ratio of at most
-/// 1 in magnitude: as accurate as atan2 and faster (the octant is chosen by comparison).
-#[inline]
-fn angle_from(y: f64, x: f64) -> f64 {
-    use std::f64::consts::{FRAC_PI_2, PI};
-    if x >= y {
-        (y / x).atan_p()
-    } else if x > -y {
-        FRAC_PI_2 - (x / y).atan_p()
-    } else {
-        PI + (y / x).atan_p()
-    }
-}
-
-/// Running Lambert sum Σ Γᵢ n·unit(vᵢ × vᵢ₊₁) over the edges of a (clipped) polygon,
-/// together with the area vector C = Σ vᵢ × vᵢ₊₁ (twice the area vector of the polygon
-/// seen from P) and one vertex, for the side test.
-struct LambertSum {
-    n: DVec3,
-    sum: f64,
-    area2: DVec3,
-    first: Option<DVec3>,
-}
-
-impl LambertSum {
-    fn new(n: DVec3) -> Self {
-        Self {
-            n,
-            sum: 0.0,
-            area2: DVec3::ZERO,
-            first: None,
-        }
-    }
-
-    /// One edge from `v` (relative to P) along `e` to `v_next` = v + e.
-    #[inline]
-    fn edge(&mut self, v: DVec3, e: DVec3, v_next: DVec3) {
-        let c = v.cross(e);
-        self.area2 += c;
-        if self.first.is_none() {
-            self.first = Some(v);
-        }
-        let len = c.length();
-        if len > 0.0 {
-            let gamma = angle_from(len, v.dot(v_next));
-            self.sum += gamma * self.n.dot(c) / len;
-        }
-    }
-
-    /// The signed height of P's side: negative when P is on the front (right-hand normal)
-    /// side of the polygon, positive on the back, 0 in its plane (or when nothing is
-    /// left after clipping).
-    fn side(&self) -> f64 {
-        self.first.map_or(0.0, |v| v.dot(self.area2))
-    }
-}
-
-/// Streams the polygon `vertices` (absolute coordinates) clipped to the half-space
-/// n·(x − P) ≥ 0 into `out`, as edges (vertex relative to P scaled by `k`, edge vector,
-/// next vertex). Edges of the input polygon are taken from the input vertices directly
-/// (`vertexⱼ − vertexᵢ`), so that a small far polygon keeps its relative accuracy.
-fn clip_edges(
-    p: DVec3,
-    n: DVec3,
-    vertices: &[DVec3],
-    k: f64,
-    mut out: impl FnMut(DVec3, DVec3, DVec3),
-) {
-    let count = vertices.len();
-    let mut pending: Option<DVec3> = None; // exit point waiting for its chord
-    let mut first_entry: Option<DVec3> = None; // entry point seen before any exit
-    let mut vi = (vertices[count - 1] - p) * k;
-    let mut hi = n.dot(vi);
-    let mut xi = vertices[count - 1];
-    for &xj in vertices {
-        let vj = (xj - p) * k;
-        let hj = n.dot(vj);
-        let e = (xj - xi) * k;
-        if hi >= 0.0 && hj >= 0.0 {
-            // An edge ending exactly on the horizon is kept whole; if the next edge goes
-            // below, it is an exit at t = 0 there.
-            out(vi, e, vj);
-        } else if hi >= 0.0 {
-            // Exit: hi ≥ 0 > hj.
-            let den = hi - hj;
-            let t = hi / den;
-            let s = -hj / den; // 1 − t
-            let x = if t <= 0.5 { vi + t * e } else { vj - s * e };
-            if hi > 0.0 {
-                out(vi, t * e, x);
-            }
-            pending = Some(x);
-        } else if hj >= 0.0 {
-            // Entry: hi < 0 ≤ hj.
-            let den = hi - hj;
-            let t = hi / den;
-            let s = -hj / den;
-            let x = if t <= 0.5 { vi + t * e } else { vj - s * e };
-            if let Some(a) = pending.take() {
-                out(a, x - a, x);
-            } else if first_entry.is_none() {
-                first_entry = Some(x);
-            }
-            if hj > 0.0 {
-                out(x, s * e, vj);
-            }
-        }
-        vi = vj;
-        hi = hj;
-        xi = xj;
-    }
-    if let (Some(a), Some(b)) = (pending, first_entry) {
-        out(a, b - a, b);
-    }
-}
-
-/// The polygon `vertices` clipped to the receiver's upper half-space n·(x − P) ≥ 0
-/// (Sutherland–Hodgman against one plane), in absolute coordinates and in order.
-///
-/// Intersection points are x = vᵢ + t(vⱼ − vᵢ) with t = hᵢ/(hᵢ − hⱼ), where hᵢ, hⱼ are the
-/// heights above the tangent plane of opposite signs (the denominator never cancels),
-/// interpolated from the nearer end. In exact arithmetic a convex n-gon crosses the
-/// plane at most twice and gives at most n + 1 vertices; in floating point the heights
-/// of vertices within rounding of the horizon may alternate in sign, and the result
-/// then has up to 2n vertices (each input vertex kept, plus one crossing per edge; the
-/// extra vertices lie on the horizon to rounding and add nothing to the integrals). An
-/// empty vector means the polygon lies wholly below the horizon. Vertices exactly on
-/// the horizon count as above.
-///
-/// ```
-/// use steradian::{geometry::Receiver, radiometry::clip_to_horizon, DVec3};
-/// let r = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
-/// let quad = [
-///     DVec3::new(1.0, -1.0, -1.0),
-///     DVec3::new(1.0, 1.0, -1.0),
-///     DVec3::new(1.0, 1.0, 1.0),
-///     DVec3::new(1.0, -1.0, 1.0),
-/// ];
-/// let c = clip_to_horizon(&r, &quad);
-/// assert_eq!(c.len(), 4);
-/// assert!(c.iter().all(|v| v.z >= 0.0));
-/// ```
-#[must_use]
-pub fn clip_to_horizon(r: &Receiver, vertices: &[DVec3]) -> Vec<DVec3> {
-    let mut out = Vec::with_capacity(vertices.len() + 1);
-    if vertices.len() < 3 {
-        return out;
-    }
-    let p = r.point();
-    clip_edges(p, r.normal(), vertices, 1.0, |v, _, _| out.push(v + p));
-    out
-}
-
-/// Irradiance of a uniform Lambertian planar convex polygon (triangles, polygons and
-/// rectangles share it), in W m⁻².
-///
-/// The polygon is clipped to the receiver's half-space n·(x − P) ≥ 0 (see
-/// [`clip_to_horizon`]); then Lambert's formula
-///
-/// E = (L/2) |Σᵢ Γᵢ n·unit(vᵢ × vᵢ₊₁)|,  vᵢ = vertexᵢ − P,  Γᵢ = atan2(|vᵢ × vᵢ₊₁|, vᵢ·vᵢ₊₁)
-///
-/// is applied to the clipped polygon, with vᵢ × vᵢ₊₁ computed as vᵢ × (vertexᵢ₊₁ − vertexᵢ).
-/// No heap allocation: the clipping is streamed into the sum.
-///
-/// * `two_sided = false`: the polygon emits toward its right-hand normal only; E = 0
-///   when P is on the back side.
-/// * P in the polygon's plane: E = 0 (|cosθₒ| = 0 everywhere).
-/// * E ≤ πL always.
-///
-/// Domain: `vertices` a planar convex polygon in cyclic order (either orientation) and
-/// any receiver; coordinates from about 1e-290 to 1e290 are rescaled exactly.
-///
-/// ```
-/// use steradian::{geometry::Receiver, radiometry::polygon_irradiance, DVec3};
-/// // Unit square centred above the receiver at height 1 (GUIDE §5): E = 0.752274688454107.
-/// let r = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
-/// let sq = [
-///     DVec3::new(-0.5, -0.5, 1.0),
-///     DVec3::new(0.5, -0.5, 1.0),
-///     DVec3::new(0.5, 0.5, 1.0),
-///     DVec3::new(-0.5, 0.5, 1.0),
-/// ];
-/// let e = polygon_irradiance(&r, &sq, 1.0, true).unwrap();
-/// assert!((e - 0.752274688454107).abs() < 1e-14);
-/// ```
-///
-/// # Errors
-/// `vertices: need at least 3`, `vertices: must be finite`, `radiance: must be finite`,
-/// `radiance: must be >= 0`, and `polygon: result is not finite` for coordinates out of
-/// range.
-pub fn polygon_irradiance(
-    r: &Receiver,
-    vertices: &[DVec3],
-    radiance: f64,
-    two_sided: bool,
-) -> Result<f64> {
-    let radiance = check_radiance(radiance)?;
-    if vertices.len() < 3 {
-        return Err(Error::invalid(
-            "vertices",
-            format!("need at least 3 (got {})", vertices.len()),
-        ));
-    }
-    let p = r.point();
-    let mut scale = 0.0_f64;
-    for v in vertices {
-        crate::error::finite_vec("vertices", *v)?;
-        scale = scale.max((*v - p).abs().max_element());
-    }
-    if !scale.is_finite() {
-        return Err(Error::invalid("vertices", "coordinates too large"));
-    }
-    if scale == 0.0 {
-        return Ok(0.0);
-    }
-    let k = exact_rescale(scale);
-    let mut acc = LambertSum::new(r.normal());
-    clip_edges(p, r.normal(), vertices, k, |v, e, w| acc.edge(v, e, w));
-    let side = acc.side();
-    let visible = if two_sided { side != 0.0 } else { side < 0.0 };
-    if !visible {
-        return Ok(0.0);
-    }
-    let e = (0.5 * radiance * acc.sum.abs()).min(std::f64::consts::PI * radiance);
-    crate::error::finite_result("polygon", e)
-}
-
 /// atan(y)/y, accurate at and near y = 0.
 fn atan_ratio(y: f64) -> f64 {
     if y.abs() < 1e-8 {
@@ -473,170 +241,6 @@ fn log1p_ratio(x: f64) -> f64 {
     }
 }
 
-/// ∫ (α + β cos t + γ sin t)/(A − ρ cos t) dt over [t₁, t₂], t₁ = φ₀ − δ, t₂ = φ₀ + δ
-/// with the arc given by its mid-angle φ₀ (cosine and sine) and half-width δ, in closed
-/// form without any division by ρ (accurate on the axis ρ → 0 and at the rim A − ρ → 0).
-///
-/// With S = √((A − ρ)(A + ρ)), κ = √((A + ρ)/(A − ρ)), η = κ − 1 and
-/// X(t) = sin(t/2)cos(t/2)/(cos²(t/2) + κ sin²(t/2)):
-/// * ∫ dt/D = (Δt + 2Δψ)/S, ψ(t) = atan(ηX(t)) (the unwrapped 2/S·atan(κ tan(t/2)) less t/S);
-/// * ∫ cos t/D = ρΔt/(S(A + S)) + (2A/S)·(η/ρ)·Δ[X atan(ηX)/(ηX)], η/ρ = 2/((A−ρ)(κ+1));
-/// * ∫ sin t/D = (1/ρ) ln(D₂/D₁) = (Δc/D₁)·ln(1 + x)/x, x = ρΔc/D₁, Δc = cos t₁ − cos t₂.
-fn arc_integral(
-    coef: [f64; 3],
-    a: f64,
-    rho: f64,
-    a_minus: f64,
-    a_plus: f64,
-    mid: (f64, f64),
-    half: (f64, f64),
-) -> f64 {
-    let [alpha, beta, gamma] = coef;
-    let (cos_mid, sin_mid) = mid;
-    let (delta, sin_d) = half;
-    let s = (a_minus * a_plus).sqrt();
-    let dt = 2.0 * delta;
-    let kappa = (a_plus / a_minus).sqrt();
-    let eta_over_rho = 2.0 / (a_minus * (kappa + 1.0));
-    let eta = rho * eta_over_rho;
-    // t₁ = φ₀ − δ, t₂ = φ₀ + δ; half angles from the full angle with sin_cos.
-    let phi0 = sin_mid.atan2_p(cos_mid);
-    let y = |t: f64| {
-        let (sh, ch) = (0.5 * t).sin_cos_p();
-        let x = sh * ch / (ch * ch + kappa * sh * sh);
-        x * atan_ratio(eta * x)
-    };
-    let (t1, t2) = (phi0 - delta, phi0 + delta);
-    let dy = y(t2) - y(t1);
-    let i0 = (dt + 2.0 * eta * dy) / s;
-    let j = rho * dt / (s * (a + s)) + (2.0 * a / s) * eta_over_rho * dy;
-    // cos t₁ = cos φ₀ cos δ + sin φ₀ sin δ; D₁ = (A − ρ) + ρ(1 − cos t₁) = (A−ρ) + 2ρ sin²(t₁/2).
-    let sh1 = (0.5 * t1).sin_p();
-    let d1 = a_minus + 2.0 * rho * sh1 * sh1;
-    let dc = 2.0 * sin_mid * sin_d;
-    let kk = (dc / d1) * log1p_ratio(rho * dc / d1);
-    alpha * i0 + beta * j + gamma * kk
-}
-
-/// Irradiance of a uniform Lambertian disk of any orientation, partly or wholly below
-/// the horizon, in W m⁻² (exact; Stokes/Lambert contour form).
-///
-/// E = (L/2) |∮ n·(v × dv)/|v|²| over the boundary of the part of the disk above the
-/// receiver's tangent plane: a circular arc plus, when the horizon cuts the disk, a chord
-/// (one Lambert edge term). Along the arc v(t) = c − P + R(u cos t + w sin t), with u the
-/// in-plane direction from the centre toward the foot of the perpendicular from P, the
-/// integrand is (α + β cos t + γ sin t)/(A − ρ cos t) with A = ℓ² + r₀² + R², ρ = 2Rr₀
-/// (ℓ height of P over the disk plane, r₀ offset of its foot from the centre), and
-/// A − ρ = ℓ² + (R − r₀)² formed without cancellation. Its antiderivative is evaluated in a
-/// form that never divides by ρ, so the near-axis case is as accurate as the rest. For a
-/// whole visible disk the contour integral is 2π[α − β·(−ρ)/(A + S)]/S, S = √((A−ρ)(A+ρ)).
-///
-/// * Coaxial parallel disk at height h: E = πLR²/(h² + R²).
-/// * Lengths are rescaled by a power of two first (E is scale-free), so a tiny or far
-///   disk keeps its relative accuracy down to E ~ 1e-300 (no false 0), and a huge near
-///   one tends to πL from below.
-/// * `two_sided = false`: emits toward `normal` only; E = 0 when P is on the back side.
-/// * P in the disk's plane: E = 0.
-///
-/// ```
-/// use steradian::{geometry::{Disk, Receiver}, radiometry::disk_irradiance, DVec3};
-/// let r = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
-/// let d = Disk::new(DVec3::new(0.0, 0.0, 2.0), -DVec3::Z, 1.0).unwrap();
-/// let e = disk_irradiance(&r, &d, 1.0, true).unwrap();
-/// assert!((e - std::f64::consts::PI / 5.0).abs() < 1e-15);
-/// ```
-///
-/// # Errors
-/// `radiance: must be finite`, `radiance: must be >= 0`, `disk: result is not finite`
-/// for coordinates out of range.
-pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -> Result<f64> {
-    use std::f64::consts::PI;
-    let radiance = check_radiance(radiance)?;
-    let n = r.normal();
-    let m = d.normal();
-    // E depends only on ratios of lengths: bring them near 1 by a power of two, so
-    // that (A − ρ)(A + ρ) ~ length⁴ neither overflows (a disk 1e140 away, or of radius
-    // 1e100) nor underflows (which turned E into a wrong 0).
-    let (dv, rr) = {
-        let dv = d.center() - r.point();
-        let rr = d.radius();
-        let scale = dv.abs().max_element().max(rr);
-        if scale > 1e-60 && scale < 1e60 {
-            (dv, rr)
-        } else {
-            // scale ∈ [1e-300, 1e308] here, so the exponent is in [−997, 1024).
-            #[allow(clippy::cast_possible_truncation)]
-            let f = 2f64.powi(-(scale.log2_p().floor() as i32));
-            (dv * f, rr * f)
-        }
-    };
-    let ell = m.dot(dv);
-    if ell == 0.0 || (!two_sided && ell >= 0.0) {
-        return Ok(0.0);
-    }
-    // In-plane offset of the centre from the foot, re-orthogonalised against m.
-    let q0 = dv - ell * m;
-    let q = q0 - m.dot(q0) * m;
-    let r0 = q.length();
-    let (u, w) = if r0 > 0.0 && r0.is_finite() {
-        let u = -q / r0;
-        (u, m.cross(u))
-    } else {
-        crate::math::orthonormal_basis(m)
-    };
-    let (n_m, n_u, n_w) = (n.dot(m), n.dot(u), n.dot(w));
-    let h_c = n.dot(dv);
-    let tang = n_u.hypot_p(n_w);
-    let k = rr * tang;
-    if h_c <= -k {
-        return Ok(0.0);
-    }
-    let a = ell * ell + r0 * r0 + rr * rr;
-    let rho = 2.0 * rr * r0;
-    let a_minus = ell * ell + (rr - r0) * (rr - r0);
-    let a_plus = ell * ell + (rr + r0) * (rr + r0);
-    let alpha = rr * rr * n_m;
-    let beta = -rr * (ell * n_u + r0 * n_m);
-    let gamma = -rr * ell * n_w;
-    let total = if h_c >= k {
-        let s = (a_minus * a_plus).sqrt();
-        2.0 * PI * (alpha + beta * rho / (a + s)) / s
-    } else {
-        // Visible arc: cos(t − φ₀) ≥ −h_c/k, φ₀ = atan2(n_w, n_u), half-width δ.
-        let (cos_mid, sin_mid) = (n_u / tang, n_w / tang);
-        let sin_d_k = crate::math::safe_sqrt((k - h_c) * (k + h_c));
-        let delta = sin_d_k.atan2_p(-h_c);
-        let (cos_d, sin_d) = (-h_c / k, sin_d_k / k);
-        let arc = arc_integral(
-            [alpha, beta, gamma],
-            a,
-            rho,
-            a_minus,
-            a_plus,
-            (cos_mid, sin_mid),
-            (delta, sin_d),
-        );
-        // Chord from v(t₂) back to v(t₁), both on the horizon.
-        let (cos_t2, sin_t2) = (
-            cos_mid * cos_d - sin_mid * sin_d,
-            sin_mid * cos_d + cos_mid * sin_d,
-        );
-        let v2 = dv + rr * (u * cos_t2 + w * sin_t2);
-        let e = 2.0 * rr * sin_d * (u * sin_mid - w * cos_mid);
-        let v1 = v2 + e;
-        let c = v2.cross(e);
-        let len = c.length();
-        let chord = if len > 0.0 {
-            len.atan2_p(v2.dot(v1)) * n.dot(c) / len
-        } else {
-            0.0
-        };
-        arc + chord
-    };
-    let e = (0.5 * radiance * total.abs()).min(PI * radiance);
-    crate::error::finite_result("disk", e)
-}
-
 /// Irradiance of a uniform Lambertian sphere (it emits outward), partly or wholly below
 /// the horizon, in W m⁻² (exact: the element-to-sphere configuration factor F of Howell's
 /// catalogue, after Snyder 1996), E = πL·F.
@@ -662,8 +266,12 @@ pub fn disk_irradiance(r: &Receiver, d: &Disk, radiance: f64, two_sided: bool) -
 /// assert!((e - std::f64::consts::PI / 9.0).abs() < 1e-15);
 /// ```
 ///
+/// A sphere has no back face seen from outside, so there is no `two_sided` argument
+/// (the shape method [`Sphere::irradiance`](crate::geometry::Sphere::irradiance) takes one
+/// for uniformity and ignores it).
+///
 /// # Errors
-/// `point: inside the sphere` when d ≤ R, `radiance: must be finite`,
+/// `point: inside the sphere` when d < R (touching, d = R, is legal), `radiance: must be finite`,
 /// `radiance: must be >= 0`, `sphere: result is not finite` for coordinates out of range.
 pub fn sphere_irradiance(r: &Receiver, s: &Sphere, radiance: f64) -> Result<f64> {
     use std::f64::consts::PI;
@@ -674,11 +282,15 @@ pub fn sphere_irradiance(r: &Receiver, s: &Sphere, radiance: f64) -> Result<f64>
     if !dist.is_finite() {
         return Err(Error::invalid("sphere", "coordinates too large"));
     }
-    if dist <= rr {
+    if dist < rr {
         return Err(Error::invalid("point", "inside the sphere"));
     }
     let h = r.normal().dot(dv);
-    let f = if h >= rr {
+    let f = if dist <= rr {
+        // Touching: the sphere fills the half space a·ω > 0 (a = unit(c − P)); with the
+        // horizon it bounds a lune of E⊥ = π (1 + n·a)/2 (Lambert on its two half circles).
+        0.5 * (1.0 + h / dist)
+    } else if h >= rr {
         // cosθ/H² = (h/d)(R/d)².
         let t = rr / dist;
         (h / dist) * t * t
@@ -708,7 +320,7 @@ pub fn emitter_irradiance(r: &Receiver, e: &Emitter) -> Result<f64> {
         Shape::Disk(d) => disk_irradiance(r, d, e.radiance(), e.two_sided()),
         Shape::Sphere(s) => sphere_irradiance(r, s, e.radiance()),
         Shape::Triangle(t) => polygon_irradiance(r, &t.vertices(), e.radiance(), e.two_sided()),
-        Shape::Rectangle(q) => polygon_irradiance(r, &q.vertices(), e.radiance(), e.two_sided()),
+        Shape::Rectangle(q) => rectangle_irradiance(r, q, e.radiance(), e.two_sided()),
         Shape::Polygon(p) => polygon_irradiance(r, p.vertices(), e.radiance(), e.two_sided()),
     }
 }

@@ -465,8 +465,8 @@ fn estimators_that_do_not_apply_say_so() {
     let e = EstimatorKind::from_name("nope").unwrap_err();
     assert_eq!(
         e.field(),
-        "--estimator",
-        "unknown estimator names the argument"
+        "estimator",
+        "unknown estimator names the core's field"
     );
 }
 

@@ -489,8 +489,19 @@ fn howell_sphere_cases() {
     let inside = rec(v(0.0, 0.0, 1.5), DVec3::Z);
     let e = sphere_irradiance(&inside, &s, 1.0).expect_err("inside");
     assert_eq!(e.to_string(), "point: inside the sphere", "message");
-    let on = rec(v(0.0, 0.0, 1.0), DVec3::Z);
-    assert!(sphere_irradiance(&on, &s, 1.0).is_err(), "on the surface");
+    // On the surface (touching is legal) the sphere fills the half space on its side:
+    // with the horizon a lune of E⊥ = π (1 + n·a)/2, a the unit direction to the centre.
+    let on = rec(v(0.0, 0.0, 1.0), -DVec3::Z);
+    assert!(
+        sphere_irradiance(&on, &s, 1.0).expect("E").abs() < 1e-16,
+        "on the surface, facing away"
+    );
+    let facing = rec(v(0.0, 0.0, 1.0), DVec3::Z);
+    let e = sphere_irradiance(&facing, &s, 1.0).expect("E");
+    assert!(
+        (e - std::f64::consts::PI).abs() < 1e-15,
+        "on the surface, facing it: {e}"
+    );
 }
 
 #[test]

@@ -59,6 +59,31 @@ fn lambert_clipped(v: &[DVec3]) -> f64 {
     0.5 * s.abs()
 }
 
+/// Ω of the polygon clipped to z ≥ 0 at the origin: the fan of its clipped vertices,
+/// each triangle by Van Oosterom–Strackee 2 atan2(a·(b×c), abc + (a·b)c + (a·c)b + (b·c)a)
+/// written here.
+fn clipped_solid_angle(v: &[DVec3]) -> f64 {
+    let mut c = Vec::new();
+    for i in 0..v.len() {
+        let (a, b) = (v[i], v[(i + 1) % v.len()]);
+        if a.z >= 0.0 {
+            c.push(a);
+        }
+        if (a.z >= 0.0) != (b.z >= 0.0) {
+            c.push(a + (b - a) * (a.z / (a.z - b.z)));
+        }
+    }
+    (1..c.len() - 1)
+        .map(|k| {
+            let (a, b, d) = (c[0], c[k], c[k + 1]);
+            let (la, lb, ld) = (a.length(), b.length(), d.length());
+            let num = a.dot(b.cross(d));
+            let den = la * lb * ld + a.dot(b) * ld + a.dot(d) * lb + b.dot(d) * la;
+            (2.0 * num.atan2(den)).abs()
+        })
+        .sum()
+}
+
 fn samples(n: usize, seed: u64, s: &dyn Fn([f64; 2]) -> DVec3) -> Vec<DVec3> {
     let mut rng = Uniform::new(seed);
     (0..n).map(|_| s(rng.next())).collect()
@@ -168,18 +193,12 @@ fn projected_polygon_clipped_hexagon() {
     let exact = lambert_clipped(h.vertices());
     assert!((s.projected_solid_angle() - exact).abs() < 1e-14, "E⊥");
     // Estimator of the solid angle above the horizon, ∫ 1 dω = E[1/pdf], against Ω of
-    // the clipped polygon from quadrature of ∫ cosθₒ/r² dA … here compared with the
-    // solid-angle sampler's indicator estimate.
-    let sa = SolidAnglePolygon::new(DVec3::ZERO, &h).unwrap();
-    let (omega_up, se) = sampling_common::mean_and_se(200_000, 4, &|u| {
-        let d = sa.sample(u);
-        if d.dir.z > 0.0 { 1.0 / d.pdf } else { 0.0 }
-    });
+    // the hexagon clipped (here) to z ≥ 0, by Van Oosterom–Strackee over its fan.
+    let omega_up = clipped_solid_angle(h.vertices());
     assert_estimate("Ω above horizon", 200_000, 5, omega_up, &|u| {
         let d = s.sample(u);
         if d.pdf > 0.0 { 1.0 / d.pdf } else { 0.0 }
     });
-    let _ = se;
     // Zero variance for the irradiance here too.
     let m = mc_mean(2000, 6, &|u| {
         let d = s.sample(u);

@@ -5,10 +5,9 @@
 mod sampling_common;
 
 use sampling_common::{
-    Uniform, assert_estimate, assert_round_trip, chi2_pvalue, gauss_legendre, integrate_2d,
-    mc_mean, rmse_slope,
+    Uniform, assert_estimate, assert_round_trip, chi2_pvalue, integrate_2d, mc_mean, rmse_slope,
 };
-use std::f64::consts::{FRAC_PI_2, PI};
+use std::f64::consts::PI;
 use steradian::DVec3;
 use steradian::geometry::{Disk, Polygon, Rectangle, Sphere, Triangle};
 use steradian::sampling::Frame;
@@ -526,7 +525,22 @@ fn tiny_and_thin_spherical_rectangles() {
         let s = sr.sample(u);
         s.dir.dot(n).max(0.0) / s.pdf
     });
-    let gl = gauss_legendre(3);
-    assert!(gl.len() == 3, "gl");
-    let _ = FRAC_PI_2;
+    // Its Ω against ∫ |cosθₒ|/r² dA by a Gauss–Legendre product rule over the edges.
+    let [e1, e2] = r.edges();
+    let m = e1.cross(e2).normalize();
+    let quad = integrate_2d(
+        &|s, t| {
+            let x = r.corner() + s * e1 + t * e2 - p;
+            m.dot(x).abs() / x.length().powi(3)
+        },
+        (0.0, 1.0),
+        (0.0, 1.0),
+        20,
+        8,
+    ) * r.area();
+    assert!(
+        (sr.solid_angle() / quad - 1.0).abs() < 1e-12,
+        "thin Ω {} vs {quad}",
+        sr.solid_angle()
+    );
 }

@@ -517,10 +517,14 @@ fn points_on_shapes_and_bad_points_are_errors() {
     let w = solid_angle::disk(DVec3::new(1.5, 0.0, 0.0), &d).unwrap();
     assert!(w.abs() < 1e-300, "disk plane outside: {w}");
     let s = Sphere::new(DVec3::ZERO, 1.0).unwrap();
-    for p in [DVec3::new(0.5, 0.0, 0.0), DVec3::new(0.0, 1.0, 0.0)] {
-        let e = solid_angle::sphere(p, &s).unwrap_err();
-        assert_eq!(e.to_string(), "point: inside the sphere", "{e}");
-    }
+    let e = solid_angle::sphere(DVec3::new(0.5, 0.0, 0.0), &s).unwrap_err();
+    assert_eq!(e.to_string(), "point: inside the sphere", "{e}");
+    // On the surface the sphere fills the half space on its side: 2π (touching is legal).
+    let w = solid_angle::sphere(DVec3::new(0.0, 1.0, 0.0), &s).unwrap();
+    assert!(
+        (w - 2.0 * std::f64::consts::PI).abs() < 1e-15,
+        "touching: {w}"
+    );
     let nan = DVec3::new(f64::NAN, 0.0, 1.0);
     assert_eq!(
         solid_angle::triangle(nan, &t).unwrap_err().field(),

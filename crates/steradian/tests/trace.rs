@@ -75,8 +75,9 @@ fn running_mean_is_the_engines_estimate_bit_for_bit() {
     ]);
     for kind in kinds {
         for points in POINT_SETS {
-            // 2500 spans three chunks of 1024: the chunk merges must match as well.
-            let n = 2500;
+            // 4096 spans four chunks of 1024 (the chunk merges must match as well) and is
+            // a level of every point set (powers of two for Sobol', of four for jittered).
+            let n = 4096;
             let t = Tracer::new(&s, kind, points, 7, 0, n).expect("tracer");
             let r = running(&t, n);
             let (mean, se) = engine(&s, kind, points, 7, n);
@@ -91,7 +92,7 @@ fn running_mean_is_the_engines_estimate_bit_for_bit() {
             assert_eq!(r.std_error().to_bits(), se.to_bits(), "{name}: std error");
             if points != PointSet::Jittered {
                 // A prefix of a random or Sobol' run is the run of that length.
-                let k = 1500;
+                let k = 2048;
                 let (mean_k, _) = engine(&s, kind, points, 7, k);
                 assert_eq!(
                     running(&t, k).mean().to_bits(),

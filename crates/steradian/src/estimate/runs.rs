@@ -6,7 +6,7 @@
 //! not depend on how the work was sliced or on the thread count.
 
 use super::engine::{CHUNK, accumulate_chunks};
-use super::stats::{Welford, log_log_slope};
+use super::stats::{BlockSums, Welford, log_log_slope};
 use crate::error::{Error, Result};
 use web_time::Instant;
 
@@ -31,10 +31,49 @@ pub trait SampleEstimator: Send + Sync {
     /// One sample's contribution f(x)/p(x) from points `u` (length [`Self::dims`]);
     /// `None` when the sample's pdf is zero (a counted zero contribution).
     fn sample(&self, u: &[[f64; 2]]) -> Option<f64>;
+
+    /// The contributions of a block of `out.len()` consecutive samples: `pts` holds their
+    /// points dimension-major (`pts[d * out.len() + k]` is point k of dimension d, for
+    /// d < [`Self::dims`]); `out[k]` receives sample k's contribution, 0.0 for a zero pdf.
+    /// Returns the number of zero-pdf samples. The default calls [`Self::sample`] per
+    /// sample (the scalar reference); estimators with a batched kernel override it with
+    /// the same estimator evaluated a block at a time (equal to [`Self::sample`] up to
+    /// rounding, see `estimate::batch`).
+    fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
+        scalar_block(self, pts, out)
+    }
+
+    /// True when [`Self::sample_block`] runs a batched kernel (`estimate::batch`) rather
+    /// than the scalar path for this scene.
+    fn batched(&self) -> bool {
+        false
+    }
 }
 
-/// Most 2-D dimensions a sample may use.
-pub const MAX_DIMS: usize = 64;
+/// [`SampleEstimator::sample_block`] by the scalar path: [`SampleEstimator::sample`]
+/// per sample (the reference every batched kernel is tested against).
+pub fn scalar_block<E: SampleEstimator + ?Sized>(
+    est: &E,
+    pts: &[[f64; 2]],
+    out: &mut [f64],
+) -> u64 {
+    let len = out.len();
+    let dims = est.dims();
+    let mut u = vec![[0.0; 2]; dims];
+    let mut zero = 0;
+    for (k, o) in out.iter_mut().enumerate() {
+        for (d, ud) in u.iter_mut().enumerate() {
+            *ud = pts[d * len + k];
+        }
+        *o = if let Some(x) = est.sample(&u) {
+            x
+        } else {
+            zero += 1;
+            0.0
+        };
+    }
+    zero
+}
 
 /// Accumulates samples `start..end` of one run of `est` with points `pts`.
 pub fn run_range(
@@ -44,26 +83,21 @@ pub fn run_range(
     start: u64,
     end: u64,
 ) {
-    let dims = est.dims().min(MAX_DIMS);
+    // Any number of dimensions (one per emitter, plus the sky's): the block's points
+    // are laid out dimension-major, buf[d * len + k] is point lo + k of dim d; the
+    // block's contributions are summed as shifted sums (no division per sample).
+    let dims = est.dims();
     let chunk = |lo: u64, hi: u64| {
         let len = (hi - lo) as usize;
-        // Points laid out dimension-major: buf[d * len + k] is point lo + k of dim d.
         let mut buf = vec![[0.0; 2]; dims * len];
         for d in 0..dims {
             pts.fill(d, lo, &mut buf[d * len..(d + 1) * len]);
         }
-        let mut u = [[0.0; 2]; MAX_DIMS];
-        let mut w = Welford::new();
-        for k in 0..len {
-            for d in 0..dims {
-                u[d] = buf[d * len + k];
-            }
-            match est.sample(&u[..dims]) {
-                Some(x) => w.push(x),
-                None => w.push_zero_pdf(),
-            }
-        }
-        w
+        let mut values = vec![0.0; len];
+        let zero = est.sample_block(&buf, &mut values);
+        let mut sums = BlockSums::new();
+        sums.add_values(&values, zero);
+        sums.finish()
     };
     accumulate_chunks(acc, start, end, &chunk);
 }
@@ -119,6 +153,23 @@ pub fn levels(min: u64, max: u64) -> Vec<u64> {
     v
 }
 
+/// `runs` in 1..=[`MAX_RUNS`] and `samples` in 1..=[`MAX_SAMPLES`].
+fn check_counts(samples: u64, runs: u32) -> Result<()> {
+    if runs == 0 || runs > MAX_RUNS {
+        return Err(Error::invalid(
+            "runs",
+            format!("must be in 1..={MAX_RUNS} (got {runs})"),
+        ));
+    }
+    if samples == 0 || samples > MAX_SAMPLES {
+        return Err(Error::invalid(
+            "samples",
+            format!("must be in 1..={MAX_SAMPLES}"),
+        ));
+    }
+    Ok(())
+}
+
 /// A resumable convergence study.
 pub struct ConvergeJob {
     work: Work,
@@ -147,17 +198,12 @@ impl ConvergeJob {
     /// independent runs per level.
     ///
     /// # Errors
-    /// `--runs: must be in 1..=4096`, `--samples: must be in 1..=2^32`.
+    /// `runs: must be in 1..=4096`, `samples: must be in 1..=2^32`.
     pub fn new(work: Work, reference: f64, levels: Vec<u64>, runs: u32) -> Result<Self> {
-        if runs == 0 || runs > MAX_RUNS {
+        check_counts(levels.iter().copied().max().unwrap_or(0), runs)?;
+        if levels.contains(&0) {
             return Err(Error::invalid(
-                "--runs",
-                format!("must be in 1..={MAX_RUNS} (got {runs})"),
-            ));
-        }
-        if levels.is_empty() || levels.iter().any(|&n| n == 0 || n > MAX_SAMPLES) {
-            return Err(Error::invalid(
-                "--samples",
+                "samples",
                 format!("must be in 1..={MAX_SAMPLES}"),
             ));
         }
@@ -348,17 +394,30 @@ pub struct CompareRow {
     /// (s² / (1e-3·E)²) samples × time per sample; for a deterministic rule the measured
     /// time of the first node count (N = 2·4ᵏ) with relative error ≤ 1e-3. `None` when it
     /// cannot get there: a biased estimator whose measured bias exceeds 1e-3·E, or a rule
-    /// that does not reach it by 2·4¹¹ nodes.
+    /// that does not reach it within [`search_budget`] nodes (the Monte Carlo rows' work).
     pub ms_to_rel_1e3: Option<f64>,
     /// Non-finite samples seen (must be 0).
     pub nonfinite: u64,
 }
 
+/// The most nodes the "time to 1e-3" search of a deterministic rule in [`compare_one`]
+/// evaluates in all: the work of the table's Monte Carlo rows, `samples` × `runs`, so that
+/// the search costs what the request asked for (at most [`MAX_SAMPLES`]).
+#[must_use]
+pub fn search_budget(samples: u64, runs: u32) -> u64 {
+    samples
+        .saturating_mul(u64::from(runs.max(1)))
+        .min(MAX_SAMPLES)
+}
+
 /// Runs `work` for `runs` runs of `samples` samples and measures the speed-vs-accuracy
-/// figures against `reference`.
+/// figures against `reference`. A deterministic rule runs once with `samples` nodes; its
+/// time to 1e-3 tries N = 2·4ᵏ nodes while the nodes tried stay within
+/// [`search_budget`]`(samples, runs)`.
 ///
 /// # Errors
-/// As [`ConvergeJob::new`].
+/// As [`ConvergeJob::new`], for deterministic rules too: `samples: must be in 1..=2^32`,
+/// `runs: must be in 1..=4096`.
 pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Result<CompareRow> {
     let scale = if reference == 0.0 {
         1.0
@@ -367,6 +426,7 @@ pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Resul
     };
     let target = 1e-3 * scale;
     if let Work::Deterministic(rule) = &work {
+        check_counts(samples, runs)?;
         let t0 = Instant::now();
         let (value, nodes) = rule(samples);
         let secs = t0.elapsed().as_secs_f64();
@@ -374,14 +434,16 @@ pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Resul
         let ns = secs * 1e9 / nodes.max(1) as f64;
         let var = nodes as f64 * err * err;
         let mut ms = None;
-        let mut n = 2;
-        while n <= 2 << 22 {
+        let budget = search_budget(samples, runs);
+        let (mut n, mut spent) = (2_u64, 0_u64);
+        while spent + n <= budget {
             let t = Instant::now();
             let (v, _) = rule(n);
             if (v - reference).abs() <= target {
                 ms = Some(t.elapsed().as_secs_f64() * 1e3);
                 break;
             }
+            spent += n;
             n *= 4;
         }
         return Ok(CompareRow {
@@ -400,7 +462,7 @@ pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Resul
         .rows()
         .first()
         .copied()
-        .ok_or_else(|| Error::invalid("--samples", "no samples were run"))?;
+        .ok_or_else(|| Error::invalid("samples", "no samples were run"))?;
     Ok(sampled_figures(&row, runs, reference, target))
 }
 
@@ -439,109 +501,5 @@ pub(super) fn efficiency(var: f64, ns: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A hash-based point source for tests (SplitMix64 of (seed, index, dim)).
-    struct Hashed(u64);
-    fn mix(mut z: u64) -> u64 {
-        z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    impl PointSource for Hashed {
-        fn fill(&self, dim: usize, start: u64, out: &mut [[f64; 2]]) {
-            for (k, o) in out.iter_mut().enumerate() {
-                let h = mix(self.0 ^ mix((start + k as u64) ^ mix(dim as u64)));
-                let a = (h >> 11) as f64 / (1u64 << 53) as f64;
-                let b = (mix(h) >> 11) as f64 / (1u64 << 53) as f64;
-                *o = [a, b];
-            }
-        }
-    }
-    /// Estimates ∫∫ (u + v) du dv = 1.
-    struct Linear;
-    impl SampleEstimator for Linear {
-        fn dims(&self) -> usize {
-            1
-        }
-        fn sample(&self, u: &[[f64; 2]]) -> Option<f64> {
-            Some(u[0][0] + u[0][1])
-        }
-    }
-    fn job() -> ConvergeJob {
-        ConvergeJob::new(
-            Work::MonteCarlo {
-                estimator: Box::new(Linear),
-                points: Box::new(|run, _n| {
-                    Ok(Box::new(Hashed(u64::from(run) * 7 + 1)) as Box<dyn PointSource>)
-                }),
-            },
-            1.0,
-            levels(1, 1 << 14),
-            16,
-        )
-        .unwrap()
-    }
-
-    #[test]
-    fn slicing_does_not_change_the_bits_and_rmse_falls_like_root_n() {
-        let mut whole = job();
-        whole.step(u64::MAX).unwrap();
-        assert!(whole.is_done(), "done in one step");
-        let mut sliced = job();
-        let mut calls = 0;
-        while !sliced.is_done() {
-            sliced.step(3000).unwrap();
-            calls += 1;
-        }
-        assert!(calls > 10, "work was sliced ({calls} calls)");
-        assert_eq!(whole.rows().len(), 15, "levels 1..2^14");
-        for (a, b) in whole.rows().iter().zip(sliced.rows()) {
-            assert_eq!(
-                a.mean.to_bits(),
-                b.mean.to_bits(),
-                "mean at N = {}",
-                a.samples
-            );
-            assert_eq!(
-                a.rmse.to_bits(),
-                b.rmse.to_bits(),
-                "rmse at N = {}",
-                a.samples
-            );
-        }
-        // Var(u + v) = 1/6, so the RMSE at N is √(1/(6N)); the fitted slope is about −½.
-        let slope = whole.slope().unwrap();
-        assert!((-0.6..-0.4).contains(&slope), "slope {slope}");
-        let last = whole.rows()[14];
-        let expected = (1.0 / (6.0 * last.samples as f64)).sqrt();
-        assert!(
-            (last.std_error / expected - 1.0).abs() < 0.05,
-            "std error {} vs {expected}",
-            last.std_error
-        );
-        assert!(
-            (whole.progress() - 1.0).abs() < 1e-12,
-            "progress 1 at the end"
-        );
-    }
-
-    #[test]
-    fn bad_runs_and_samples_are_errors() {
-        let bad = ConvergeJob::new(
-            Work::Deterministic(Box::new(|n| (0.0, n))),
-            1.0,
-            levels(1, 8),
-            0,
-        );
-        assert_eq!(
-            bad.err().map(|e| e.field().to_string()).as_deref(),
-            Some("--runs"),
-            "runs"
-        );
-        assert_eq!(levels(1, 5), vec![1, 2, 4, 5], "levels end at max");
-        assert_eq!(levels(4, 4), vec![4], "single level");
-    }
-}
+#[path = "runs_tests.rs"]
+mod tests;

@@ -20,14 +20,14 @@ pub const GRID: &str = "grid";
 /// The point set named `name` (`random`, `jittered`, `sobol`).
 ///
 /// # Errors
-/// `--points: unknown point set "x" (expected random, jittered or sobol)`.
+/// `points: unknown point set "x" (expected random, jittered or sobol)`.
 pub fn point_set(name: &str) -> Result<PointSet> {
     POINT_SETS
         .into_iter()
         .find(|p| p.name() == name)
         .ok_or_else(|| {
             Error::invalid(
-                "--points",
+                "points",
                 format!("unknown point set \"{name}\" (expected random, jittered or sobol)"),
             )
         })
@@ -38,9 +38,7 @@ struct RunPoints(Vec<Points>);
 
 impl PointSource for RunPoints {
     fn fill(&self, dim: usize, start: u64, out: &mut [[f64; 2]]) {
-        for (o, p) in out.iter_mut().zip(self.0[dim].iter_from(start)) {
-            *o = p;
-        }
+        self.0[dim].fill(start, out);
     }
 }
 
@@ -90,7 +88,8 @@ pub struct Spec {
 }
 
 /// A convergence study as a resumable job: N doubles from the estimator's minimum to
-/// `spec.samples`, `spec.runs` runs per N.
+/// `spec.samples` for random points, and runs over powers of two (Sobol') or of four
+/// (jittered) up to `spec.samples` ([`levels_for`]); `spec.runs` runs per N.
 ///
 /// # Errors
 /// Not applicable estimators, bad `samples`/`runs`, a point set that cannot hold N.
@@ -100,8 +99,9 @@ pub fn converge_job(scene: &Scene, spec: &Spec) -> Result<ConvergeJob> {
 
 /// [`converge_job`] with N multiplied by `factor` from one level to the next (2: the
 /// doubling of `converge`; 4: half as many levels, and the levels' total work drops from
-/// about 2·N to about 4/3·N samples per run, N = `spec.samples`). The last level is
-/// `spec.samples` itself.
+/// about 2·N to about 4/3·N samples per run, N = `spec.samples`). For random points the
+/// last level is `spec.samples` itself; Sobol' and jittered levels are powers of two
+/// and of four ([`levels_for`]), the last at most `spec.samples`.
 ///
 /// ```
 /// use steradian::estimate::study::{Spec, converge_job_every, point_set};
@@ -133,7 +133,7 @@ pub fn converge_job_every(scene: &Scene, spec: &Spec, factor: u64) -> Result<Con
     }
     if samples < kind.min_samples() {
         return Err(Error::invalid(
-            "--samples",
+            "samples",
             format!(
                 "must be >= {} for {} (got {samples})",
                 kind.min_samples(),
@@ -142,10 +142,15 @@ pub fn converge_job_every(scene: &Scene, spec: &Spec, factor: u64) -> Result<Con
         ));
     }
     check_points(kind, points, samples)?;
+    let levels = if kind.is_quadrature() {
+        levels_by(kind.min_samples(), samples, factor)
+    } else {
+        levels_for(points, kind.min_samples(), samples, factor)
+    };
     ConvergeJob::new(
         work(scene, kind, points, seed)?,
         reference(scene)?,
-        levels_by(kind.min_samples(), samples, factor),
+        levels,
         runs,
     )
 }
@@ -165,6 +170,112 @@ fn levels_by(min: u64, max: u64, factor: u64) -> Vec<u64> {
     v
 }
 
+/// The levels N of a convergence study of `points` from `min` to at most `max`, with
+/// N growing by about `factor` per level, chosen so that every level is a complete
+/// point set:
+/// * random (and quadrature, whose grids take any N): `factor`ⁱ·min, `max` last;
+/// * Sobol': powers of two (a (0, m, 2)-net only then), from the first ≥ `min`, step
+///   `factor` rounded up to a power of two, then the largest power of two ≤ `max`;
+/// * jittered: powers of four (squares k × k that fill every cell), step `factor`
+///   rounded up to a power of four (at least 4), then the largest square ≤ `max`.
+///
+/// When no such level lies in [`min`, `max`] the list is `[max]`.
+///
+/// ```
+/// use steradian::estimate::study::levels_for;
+/// use steradian::sampling::points::PointSet;
+/// assert_eq!(levels_for(PointSet::Sobol, 1, 1000, 2).last(), Some(&512));
+/// assert_eq!(levels_for(PointSet::Sobol, 1, 1_000_000, 4).last(), Some(&(1 << 19)));
+/// assert_eq!(levels_for(PointSet::Jittered, 1, 1_000_000, 4).last(), Some(&1_000_000));
+/// assert_eq!(levels_for(PointSet::Jittered, 1, 1000, 2), [1, 4, 16, 64, 256, 961]);
+/// assert_eq!(levels_for(PointSet::Random, 1, 1000, 4), [1, 4, 16, 64, 256, 1000]);
+/// ```
+#[must_use]
+pub fn levels_for(points: PointSet, min: u64, max: u64, factor: u64) -> Vec<u64> {
+    let geometric = |base: u64| {
+        let step = factor.max(base);
+        // The step rounded up to a power of `base`.
+        let mut s = base;
+        while s < step {
+            s = s.saturating_mul(base);
+        }
+        let mut n = 1_u64;
+        while n < min.max(1) {
+            n = n.saturating_mul(base);
+        }
+        let mut v = Vec::new();
+        while n <= max {
+            v.push(n);
+            match n.checked_mul(s) {
+                Some(next) => n = next,
+                None => break,
+            }
+        }
+        if v.is_empty() { vec![max] } else { v }
+    };
+    match points {
+        PointSet::Sobol => {
+            let mut v = geometric(2);
+            // The largest power of two ≤ max ends the list (2¹⁹ for 10⁶).
+            let last_power = 1_u64 << max.max(1).ilog2();
+            if v.last()
+                .is_some_and(|&l| last_power > l && last_power >= min)
+            {
+                v.push(last_power);
+            }
+            v
+        }
+        PointSet::Jittered => {
+            let mut v = geometric(4);
+            // The largest square k² ≤ max ends the list (10⁶ = 1000², 2500 = 50²).
+            let k = max.isqrt();
+            let last_square = k * k;
+            if v.last()
+                .is_some_and(|&l| last_square > l && last_square >= min)
+            {
+                v.push(last_square);
+            }
+            v
+        }
+        PointSet::Random => levels_by(min, max, factor),
+    }
+}
+
+/// The rule [`levels_for`] follows for `points`, as the `levels` field of `converge
+/// --json` names it: `"doubling"` (random, factor 2), `"times <factor>"` (random,
+/// other factors), `"powers of 2"` (Sobol'), `"squares"` (jittered: powers of 4, then
+/// the largest square up to N).
+#[must_use]
+pub fn level_rule(points: PointSet, factor: u64) -> String {
+    match points {
+        PointSet::Sobol => "powers of 2".to_owned(),
+        PointSet::Jittered => "squares".to_owned(),
+        PointSet::Random if factor == 2 => "doubling".to_owned(),
+        PointSet::Random => format!("times {factor}"),
+    }
+}
+
+/// Whether a row's `std_error` is the spread over scrambled runs (QMC point sets with
+/// at least two runs) rather than the iid standard error (see [`converge`]).
+#[must_use]
+pub fn spread_over_runs(points: PointSet, runs: u32) -> bool {
+    points != PointSet::Random && runs >= 2
+}
+
+/// The standard error of a row's mean from the spread of its runs' estimates:
+/// √(runs/(runs − 1) · (rmse² − (mean − reference)²)) / √runs, i.e. the sample standard
+/// deviation of the run estimates over √runs. For randomised QMC (scrambled Sobol',
+/// jittered) this is the honest error bar; the iid formula √(s²/N) ignores the
+/// negative correlation of the points and overstates it (10⁶× for Sobol' on a smooth
+/// integrand). `runs` must be ≥ 2.
+#[must_use]
+pub fn run_spread(row: &Row, reference: f64, runs: u32) -> f64 {
+    let r = f64::from(runs);
+    let bias = row.mean - reference;
+    let var = (row.rmse - bias.abs()) * (row.rmse + bias.abs());
+    (var.max(0.0) * r / (r - 1.0)).sqrt() / r.sqrt()
+}
+
 fn check_points(kind: EstimatorKind, points: PointSet, samples: u64) -> Result<()> {
     if kind.is_quadrature() {
         return Ok(());
@@ -174,7 +285,7 @@ fn check_points(kind: EstimatorKind, points: PointSet, samples: u64) -> Result<(
         .generator(0, 0, 0, samples)
         .map(|_| ())
         .map_err(|e| match e {
-            Error::Invalid { reason, .. } => Error::invalid("--samples", reason),
+            Error::Invalid { reason, .. } => Error::invalid("samples", reason),
             other => other,
         })
 }
@@ -188,14 +299,22 @@ pub struct Convergence {
     pub estimator: &'static str,
     /// The point set's name (`grid` for quadrature).
     pub points: &'static str,
+    /// The rule the levels N follow ([`level_rule`]: `"doubling"`, `"powers of 2"`,
+    /// `"squares"`).
+    pub levels: String,
     /// Fitted log-log slope of RMSE against N (`None` with fewer than two usable rows,
     /// e.g. an exact estimator whose RMSE is 0).
     pub slope: Option<f64>,
-    /// One row per N.
+    /// One row per N. For random points (and quadrature) `std_error` is the iid
+    /// standard error √(s²/N) (root mean square over the runs); for jittered and Sobol'
+    /// points with at least two runs it is the spread of the scrambled runs' estimates,
+    /// [`run_spread`].
     pub rows: Vec<Row>,
 }
 
-/// Runs a convergence study to the end, calling `progress` with each finished row.
+/// Runs a convergence study to the end, calling `progress` with each finished row
+/// (as the job computes it, with the iid `std_error`); the levels follow
+/// [`levels_for`].
 ///
 /// # Errors
 /// As [`converge_job`]; [`Error::Cancelled`] when `cancel` is set.
@@ -215,6 +334,13 @@ pub fn converge(
             progress(&row);
         }
     }
+    let mut rows = job.rows().to_vec();
+    let qmc = !kind.is_quadrature() && spread_over_runs(spec.points, spec.runs);
+    if qmc {
+        for row in &mut rows {
+            row.std_error = run_spread(row, job.reference(), spec.runs);
+        }
+    }
     Ok(Convergence {
         reference: job.reference(),
         estimator: kind.name(),
@@ -223,8 +349,13 @@ pub fn converge(
         } else {
             spec.points.name()
         },
+        levels: if kind.is_quadrature() {
+            level_rule(PointSet::Random, 2)
+        } else {
+            level_rule(spec.points, 2)
+        },
         slope: job.slope(),
-        rows: job.rows().to_vec(),
+        rows,
     })
 }
 
@@ -319,13 +450,13 @@ pub fn compare_pairs(
 /// order given, duplicates dropped.
 ///
 /// # Errors
-/// `--estimators: unknown estimator "x" (expected one of …)`, or
-/// `--estimators: empty list` when no name is given.
+/// `estimators: unknown estimator "x" (expected one of …)`, or
+/// `estimators: empty list` when no name is given.
 pub fn parse_estimators(list: &str) -> Result<Vec<EstimatorKind>> {
     let mut v = Vec::new();
     for name in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         let kind = EstimatorKind::from_name(name).map_err(|e| match e {
-            Error::Invalid { reason, .. } => Error::invalid("--estimators", reason),
+            Error::Invalid { reason, .. } => Error::invalid("estimators", reason),
             other => other,
         })?;
         if !v.contains(&kind) {
@@ -333,7 +464,7 @@ pub fn parse_estimators(list: &str) -> Result<Vec<EstimatorKind>> {
         }
     }
     if v.is_empty() {
-        return Err(Error::invalid("--estimators", "empty list"));
+        return Err(Error::invalid("estimators", "empty list"));
     }
     Ok(v)
 }
@@ -342,8 +473,8 @@ pub fn parse_estimators(list: &str) -> Result<Vec<EstimatorKind>> {
 /// [`GRID`] for the quadrature rules, written `None`), duplicates dropped.
 ///
 /// # Errors
-/// `--points: unknown point set "x" (expected random, jittered, sobol or grid)`, or
-/// `--points: empty list`.
+/// `points: unknown point set "x" (expected random, jittered, sobol or grid)`, or
+/// `points: empty list`.
 pub fn parse_point_sets(list: &str) -> Result<Vec<Option<PointSet>>> {
     let mut v = Vec::new();
     for name in list.split(',').map(str::trim).filter(|s| !s.is_empty()) {
@@ -352,7 +483,7 @@ pub fn parse_point_sets(list: &str) -> Result<Vec<Option<PointSet>>> {
         } else {
             Some(point_set(name).map_err(|_| {
                 Error::invalid(
-                    "--points",
+                    "points",
                     format!(
                         "unknown point set \"{name}\" (expected random, jittered, sobol or grid)"
                     ),
@@ -364,7 +495,7 @@ pub fn parse_point_sets(list: &str) -> Result<Vec<Option<PointSet>>> {
         }
     }
     if v.is_empty() {
-        return Err(Error::invalid("--points", "empty list"));
+        return Err(Error::invalid("points", "empty list"));
     }
     Ok(v)
 }
@@ -443,131 +574,5 @@ pub fn cumulative_seconds(rows: &[Row]) -> Vec<f64> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn square() -> Scene {
-        Scene::from_toml_str(include_str!(
-            "../../../../assets/scenes/rectangle_light.toml"
-        ))
-        .expect("the preset parses")
-    }
-
-    #[test]
-    fn figures_of_a_convergence_study_equal_compare_at_the_same_n_runs_and_seed() {
-        let scene = square();
-        let reference = reference(&scene).expect("exact E");
-        // Exact E of the unit square at height 1 (Lambert's polygon formula, independent of the estimators).
-        assert!(
-            (reference - 0.752_274_688_454_107).abs() < 1e-12,
-            "reference {reference}"
-        );
-        for (kind, points) in [
-            (EstimatorKind::Area, PointSet::Sobol),
-            (EstimatorKind::CosineHemisphere, PointSet::Random),
-            (EstimatorKind::SolidAngle, PointSet::Jittered),
-        ] {
-            let spec = Spec {
-                estimator: kind,
-                points,
-                samples: 4096,
-                runs: 4,
-                seed: 7,
-            };
-            let mut job = converge_job(&scene, &spec).expect("a job");
-            job.step(u64::MAX).expect("runs");
-            let f = figures(kind, job.rows(), reference, 4).expect("rows");
-            let c = compare_one(
-                work(&scene, kind, points, 7).expect("work"),
-                reference,
-                4096,
-                4,
-            )
-            .expect("compare");
-            assert_eq!(f.mean.to_bits(), c.mean.to_bits(), "{kind:?} mean");
-            assert_eq!(f.rmse.to_bits(), c.rmse.to_bits(), "{kind:?} rmse");
-            assert_eq!(
-                f.variance_per_sample.to_bits(),
-                c.variance_per_sample.to_bits(),
-                "{kind:?} variance"
-            );
-            assert_eq!(
-                f.ms_to_rel_1e3.is_some(),
-                c.ms_to_rel_1e3.is_some(),
-                "{kind:?} reaches 1e-3"
-            );
-        }
-    }
-
-    #[test]
-    fn figures_follow_the_documented_formulas() {
-        let row = Row {
-            samples: 100,
-            mean: 1.0,
-            std_error: 0.1,
-            rmse: 0.05,
-            rel_rmse: 0.05,
-            nonfinite: 0,
-            zero_pdf: 0,
-            seconds: 4e-6,
-        };
-        let f = figures(EstimatorKind::Area, &[row], 1.0, 4).expect("a row");
-        // s² = N se² = 100 × 0.01 = 1; 4 µs over 400 samples = 10 ns; 1 / (1 × 1e-8) = 1e8;
-        // (1 / 1e-6) samples × 10 ns = 10 ms.
-        assert!((f.variance_per_sample - 1.0).abs() < 1e-12, "{f:?}");
-        assert!((f.ns_per_sample - 10.0).abs() < 1e-9, "{f:?}");
-        assert!((f.efficiency / 1e8 - 1.0).abs() < 1e-9, "{f:?}");
-        assert!(
-            f.ms_to_rel_1e3.is_some_and(|m| (m - 10.0).abs() < 1e-9),
-            "{f:?}"
-        );
-        let biased = Row { mean: 1.5, ..row };
-        let f = figures(EstimatorKind::Area, &[biased], 1.0, 4).expect("a row");
-        assert_eq!(f.ms_to_rel_1e3, None, "bias 0.5 > 1e-3 + 4·0.1/√4");
-        assert_eq!(figures(EstimatorKind::Area, &[], 1.0, 4), None, "no rows");
-        let q = Row {
-            mean: 1.0005,
-            seconds: 0.002,
-            ..row
-        };
-        let f = figures(EstimatorKind::QuadratureGauss, &[row, q], 1.0, 4).expect("rows");
-        assert!((f.rmse - 5e-4).abs() < 1e-12, "quadrature error {f:?}");
-        assert!(
-            f.ms_to_rel_1e3.is_some_and(|m| (m - 0.004).abs() < 1e-12),
-            "the first row within 1e-3: {f:?}"
-        );
-        assert_eq!(
-            cumulative_seconds(&[row, q]),
-            vec![4e-6, 4e-6 + 0.002],
-            "running sum"
-        );
-    }
-
-    #[test]
-    fn filters_parse_and_select_exactly_the_named_pairs() {
-        let scene = square();
-        let e = parse_estimators("area, solid-angle,area").expect("names");
-        assert_eq!(
-            e,
-            vec![EstimatorKind::Area, EstimatorKind::SolidAngle],
-            "order kept, duplicates dropped"
-        );
-        let p = parse_point_sets("sobol,grid").expect("names");
-        assert_eq!(p, vec![Some(PointSet::Sobol), None], "grid is None");
-        let pairs = select(&scene, Some(&e), Some(&p));
-        assert_eq!(
-            pairs,
-            vec![
-                (EstimatorKind::Area, Some(PointSet::Sobol)),
-                (EstimatorKind::SolidAngle, Some(PointSet::Sobol)),
-            ],
-            "exactly the named pairs"
-        );
-        assert_eq!(select(&scene, None, None), applicable(&scene), "no filter");
-        let err = parse_estimators("area,nope").expect_err("unknown");
-        assert_eq!(err.field(), "--estimators", "names the option: {err}");
-        let err = parse_point_sets("halton").expect_err("unknown");
-        assert_eq!(err.field(), "--points", "names the option: {err}");
-        assert!(parse_estimators(" , ").is_err(), "empty list");
-    }
-}
+#[path = "study_tests.rs"]
+mod tests;

@@ -11,8 +11,7 @@
 
 use super::engine::CHUNK;
 use super::estimators::{EstimatorKind, SampleTrace, TraceEstimator, build_trace_estimator};
-use super::runs::MAX_DIMS;
-use super::stats::Welford;
+use super::stats::{BlockSums, Welford};
 use crate::error::{Error, Result};
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
@@ -52,7 +51,7 @@ impl Tracer {
             return Err(Error::invalid("n", "must be > 0"));
         }
         let estimator = build_trace_estimator(kind, scene)?;
-        let dims = estimator.dims().min(MAX_DIMS);
+        let dims = estimator.dims();
         let points = (0..dims)
             .map(|d| points.generator(seed, u64::from(run), d as u32, n))
             .collect::<Result<Vec<_>>>()?;
@@ -105,12 +104,12 @@ impl Tracer {
 }
 
 /// The running estimate of a run: the contributions of samples 0, 1, … accumulated in
-/// the engine's order (one [`Welford`] per chunk of [`CHUNK`] samples, merged in index
-/// order), and the number of samples whose first direction met an emitter.
+/// the engine's order (one [`BlockSums`] per chunk of [`CHUNK`] samples, merged in
+/// index order), and the number of samples whose first direction met an emitter.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RunningEstimate {
     full: Welford,
-    chunk: Welford,
+    chunk: BlockSums,
     count: u64,
     hits: u64,
 }
@@ -133,8 +132,8 @@ impl RunningEstimate {
         }
         self.count += 1;
         if self.count.is_multiple_of(CHUNK) {
-            self.full.merge(&self.chunk);
-            self.chunk = Welford::new();
+            self.full.merge(&self.chunk.finish());
+            self.chunk = BlockSums::new();
         }
     }
 
@@ -149,7 +148,7 @@ impl RunningEstimate {
     #[must_use]
     pub fn stats(&self) -> Welford {
         let mut w = self.full;
-        w.merge(&self.chunk);
+        w.merge(&self.chunk.finish());
         w
     }
 

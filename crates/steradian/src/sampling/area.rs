@@ -42,7 +42,7 @@ impl AreaSample {
     /// overflows; rescaled when R⁴ would overflow or underflow. For R below ~1e-154
     /// (a sample point touching the receiver) the true G can exceed `f64::MAX`, and +∞
     /// is then its correctly rounded value; the estimators count such a sample as a
-    /// zero-pdf one instead of returning +∞ (TESTING.md, findings 18 and 26).
+    /// zero-pdf one instead of returning +∞.
     #[must_use]
     pub fn geometry_term(&self, p: DVec3, n: DVec3) -> f64 {
         let d = self.point - p;
@@ -449,8 +449,14 @@ impl SphereCapSampler {
                 "too far from the sphere (distance overflows)",
             ));
         }
-        if !(d > sphere.radius()) {
+        if !(d >= sphere.radius()) {
             return Err(Error::invalid("point", "inside the sphere"));
+        }
+        if d <= sphere.radius() {
+            return Err(Error::invalid(
+                "point",
+                "on the sphere: its visible cap has no area to sample",
+            ));
         }
         let cap = Self {
             center: sphere.center(),

@@ -36,6 +36,7 @@ use crate::math::Portable as _;
 pub mod area;
 pub mod points;
 pub mod polygon;
+pub mod small;
 pub mod spherical_rectangle;
 pub mod spherical_triangle;
 pub mod warps;

@@ -245,6 +245,41 @@ impl Points {
     }
 }
 
+impl Points {
+    /// Writes points `start`, `start + 1`, … into `out` (the values of
+    /// [`Points::point`], bit for bit), stopping at n − 1. Random and jittered points
+    /// come from four copies of the PCG stream, each advanced to its own quarter of
+    /// `out` and stepped in turn: four independent recurrences that the processor
+    /// overlaps, for the same outputs as one stream stepped four times as often.
+    pub fn fill(&self, start: u64, out: &mut [[f64; 2]]) {
+        let len = (out.len() as u64).min(self.n.saturating_sub(start)) as usize;
+        let out = &mut out[..len];
+        if self.set == PointSet::Sobol {
+            for (i, o) in (start..).zip(out.iter_mut()) {
+                *o = self.sobol(i);
+            }
+            return;
+        }
+        let q = len / 4;
+        let first = self.stream_at(start);
+        let mut lanes: [Pcg64; 4] = std::array::from_fn(|j| {
+            let mut r = first.clone();
+            r.advance(2 * (j * q) as u128);
+            r
+        });
+        let base = [0, q, 2 * q, 3 * q].map(|b| start + b as u64);
+        for t in 0..q {
+            for j in 0..4 {
+                out[j * q + t] = self.point_from_stream(base[j] + t as u64, &mut lanes[j]);
+            }
+        }
+        // The last lane goes on past its quarter to the end.
+        for (k, o) in out.iter_mut().enumerate().skip(4 * q) {
+            *o = self.point_from_stream(start + k as u64, &mut lanes[3]);
+        }
+    }
+}
+
 /// Sobol's second dimension: the XOR of the generator-matrix columns vₖ for the set bits
 /// of `i`, with v₀ = 2³¹ and vₖ = vₖ₋₁ ⊕ (vₖ₋₁ ≫ 1) (primitive polynomial x + 1; the
 /// first dimension is the bit reversal of i). Together they form a (0, 2)-sequence.

@@ -8,16 +8,16 @@
 //!   receiver's horizon, E⊥ = ∫ max(0, cosθ) dω its projected solid angle, so that an
 //!   unoccluded uniform Lambertian polygon is estimated with zero variance. This is an
 //!   exact alternative to Peters' algorithm with the same pdf, described there.
-use crate::math::Portable as _;
-
+use super::DirectionSample;
 use super::area::pick;
 use super::spherical_triangle::SphericalTriangle;
-use super::{DirectionSample, Frame};
 use crate::error::{Error, Result, finite_vec};
-use crate::geometry::{Polygon, Triangle, unit};
-use crate::math::{angle_between, safe_sqrt};
-use glam::{DVec2, DVec3};
-use std::f64::consts::{PI, TAU};
+use crate::geometry::{Polygon, Triangle};
+use glam::DVec3;
+
+#[path = "polygon_projected.rs"]
+mod projected;
+pub use projected::ProjectedPolygon;
 
 /// Uniform solid-angle sampling of a convex polygon seen from a point.
 #[derive(Debug, Clone, PartialEq)]
@@ -125,14 +125,32 @@ impl SolidAnglePolygon {
         self.solid_angle
     }
 
+    /// The sampler's domain, as one sentence (for the estimators' descriptions).
+    #[must_use]
+    pub fn domain() -> &'static str {
+        "uniform in solid angle over a fan of spherical triangles for pieces of at least 1e-3 sr; smaller pieces by area points with the exact pdf; refuses P within rounding of the plane and an edge"
+    }
+
     /// Uniform direction: u₀ picks a fan triangle by the CDF (rescaled within it),
     /// then the stable spherical-triangle map; pdf = 1/Ω.
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         let (k, u0) = pick(&self.cdf, u[0]);
+        let s = self.triangles[k].sample([u0, u[1]]);
         DirectionSample {
-            dir: unit_or_self(self.triangles[k].sample([u0, u[1]]).dir),
-            pdf: 1.0 / self.solid_angle,
+            dir: unit_or_self(s.dir),
+            pdf: self.piece_pdf(k, s.pdf),
+        }
+    }
+
+    /// The pdf of a direction drawn from fan triangle k with that triangle's own pdf
+    /// `own`: 1/Ω, or (Ωₖ/Ω)·own for a triangle sampled by area (below 1e-3 sr).
+    fn piece_pdf(&self, k: usize, own: f64) -> f64 {
+        if self.triangles[k].is_small() {
+            let lo = if k == 0 { 0.0 } else { self.cdf[k - 1] };
+            (self.cdf[k] - lo) * own
+        } else {
+            1.0 / self.solid_angle
         }
     }
 
@@ -141,19 +159,20 @@ impl SolidAnglePolygon {
     #[must_use]
     pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
         let (k, u0) = pick(&self.cdf, u[0]);
+        let s = self.triangles[k].sample_arvo([u0, u[1]]);
         DirectionSample {
-            dir: unit_or_self(self.triangles[k].sample_arvo([u0, u[1]]).dir),
-            pdf: 1.0 / self.solid_angle,
+            dir: unit_or_self(s.dir),
+            pdf: self.piece_pdf(k, s.pdf),
         }
     }
 
-    /// The pdf: 1/Ω inside the polygon's spherical image, 0 outside.
+    /// The pdf: 1/Ω inside the polygon's spherical image (for fan triangles below
+    /// 1e-3 sr, sampled by area, (Ωₖ/Ω) r²/(Aₖ |cosθₒ|)), 0 outside.
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
-        if self.triangles.iter().any(|t| t.contains(dir)) {
-            1.0 / self.solid_angle
-        } else {
-            0.0
+        match self.triangles.iter().position(|t| t.contains(dir)) {
+            Some(k) => self.piece_pdf(k, self.triangles[k].pdf(dir)),
+            None => 0.0,
         }
     }
 
@@ -172,351 +191,4 @@ impl SolidAnglePolygon {
 /// not finite.
 fn unit_or_self(d: DVec3) -> DVec3 {
     crate::geometry::unit("direction", d).unwrap_or(d)
-}
-
-/// Sutherland–Hodgman clip of a convex polygon to the half-space n·x ≥ 0.
-fn clip(v: &[DVec3], n: DVec3) -> Vec<DVec3> {
-    let mut out = Vec::with_capacity(v.len() + 2);
-    for i in 0..v.len() {
-        let a = v[i];
-        let b = v[(i + 1) % v.len()];
-        let (da, db) = (n.dot(a), n.dot(b));
-        if da >= 0.0 {
-            out.push(a);
-        }
-        if (da >= 0.0) != (db >= 0.0) {
-            let t = da / (da - db);
-            let mut x = a + t * (b - a);
-            // Put the new vertex exactly on the plane's side.
-            x -= n * n.dot(x).min(0.0) / n.length_squared();
-            out.push(x);
-        }
-    }
-    out
-}
-
-/// ½ Σ angle(ωₖ, ωₖ₊₁) · ẑ·unit(ωₖ × ωₖ₊₁): the signed projected solid angle of a
-/// polygon of directions (Lambert), positive when counter-clockwise seen from +Z.
-fn lambert(v: &[DVec3]) -> f64 {
-    let n = v.len();
-    (0..n)
-        .map(|i| {
-            let (a, b) = (v[i], v[(i + 1) % n]);
-            let c = a.cross(b);
-            let l = c.length();
-            if l > 0.0 {
-                0.5 * angle_between(a, b) * c.z / l
-            } else {
-                0.0
-            }
-        })
-        .sum()
-}
-
-#[derive(Debug, Clone, PartialEq)]
-enum Mode {
-    /// The zenith is inside: flat sectors (O, ωₖ, ωₖ₊₁), one per edge.
-    Sectors {
-        cdf: Vec<f64>,
-        /// Arc angle θₖ, in-plane unit vector wₖ ⊥ ωₖ towards ωₖ₊₁, plane normal mₖ.
-        arcs: Vec<(f64, DVec3, DVec3)>,
-    },
-    /// The zenith is outside: azimuth φ ∈ [φ₀, φ₁] (relative to `reference`) by the
-    /// inverse of the marginal CDF, then r² uniform between the inner and outer radii.
-    Azimuth {
-        reference: f64,
-        phi0: f64,
-        phi1: f64,
-    },
-}
-
-/// Projected-solid-angle sampling of a convex polygon at a one-sided receiver.
-///
-/// **Method.** Orthographic projection of the hemisphere onto the tangent plane's unit
-/// disk (Nusselt's analogue) maps projected solid angle to area (dω cosθ = dx dy), so a
-/// direction with pdf cosθ/E⊥ is a uniform point in the projected region D of the
-/// horizon-clipped polygon, lifted to z = √(1 − x² − y²). Every edge is a great-circle
-/// arc; the flat circular sector (centre O, arc ωₖ → ωₖ₊₁) in its plane projects to an
-/// elliptic sector of area ½ θₖ (mₖ·ẑ) — the terms of Lambert's formula — and a uniform
-/// point of the flat sector projects to a uniform point of the elliptic one (the map is
-/// linear).
-/// * If the zenith lies in the clipped polygon, the sectors all have mₖ·ẑ ≥ 0 and tile
-///   D: pick one by a CDF over their areas, then t = u·θₖ, s = √v in the flat sector.
-///   Exact, closed form, and inverted in closed form.
-/// * Otherwise the polygon spans an azimuth range of at most π and D is
-///   {(r, φ): φ₀ ≤ φ ≤ φ₁, r_in(φ) ≤ r ≤ r_out(φ)}. u₀ fixes φ through the marginal
-///   CDF F(φ) = E⊥(polygon ∩ {azimuth ≤ φ}) / E⊥ — the projected solid angle of the
-///   polygon clipped by the meridian plane at φ, in closed form by Lambert's formula —
-///   inverted by Newton's method with bisection safeguard (F′ = ½(r_out² − r_in²)/E⊥)
-///   to a few ulps; u₁ gives r² = r_in² + u₁(r_out² − r_in²).
-///
-/// In both cases the pdf is exactly cosθ/E⊥ and [`ProjectedPolygon::invert`] exists.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ProjectedPolygon {
-    frame: Frame,
-    /// The clipped polygon as unit directions in the local frame, counter-clockwise
-    /// seen from +Z.
-    dirs: Vec<DVec3>,
-    e_proj: f64,
-    mode: Mode,
-}
-
-impl ProjectedPolygon {
-    /// The sampler of `poly` seen from the receiver at `p` with normal `n`.
-    ///
-    /// # Errors
-    /// `point: must be finite`, `normal: must be non-zero`;
-    /// `polygon: below the receiver's horizon (zero projected solid angle)`.
-    pub fn new(p: DVec3, n: DVec3, poly: &Polygon) -> Result<Self> {
-        finite_vec("point", p)?;
-        let frame = Frame::from_unit_normal(unit("normal", n)?);
-        let local: Vec<DVec3> = poly
-            .vertices()
-            .iter()
-            .map(|v| frame.to_local(*v - p))
-            .collect();
-        let clipped = clip(&local, DVec3::Z);
-        let mut dirs: Vec<DVec3> = clipped
-            .iter()
-            .filter_map(|v| crate::geometry::try_unit(*v))
-            .collect();
-        dirs.dedup_by(|a, b| (*a - *b).length() < 1e-15);
-        let below = || {
-            Error::invalid(
-                "polygon",
-                "below the receiver's horizon (zero projected solid angle)",
-            )
-        };
-        if dirs.len() < 3 {
-            return Err(below());
-        }
-        let mut e = lambert(&dirs);
-        if e < 0.0 {
-            dirs.reverse();
-            e = -e;
-        }
-        if !(e > 0.0 && e.is_finite()) {
-            return Err(below());
-        }
-        let k = dirs.len();
-        let zenith_inside = (0..k).all(|i| dirs[i].cross(dirs[(i + 1) % k]).z >= 0.0);
-        let mode = if zenith_inside {
-            let mut arcs = Vec::with_capacity(k);
-            let mut acc = 0.0;
-            let mut cdf = Vec::with_capacity(k);
-            for i in 0..k {
-                let (a, b) = (dirs[i], dirs[(i + 1) % k]);
-                let m = a.cross(b).normalize_or_zero();
-                let theta = angle_between(a, b);
-                let w = (b - b.dot(a) * a).normalize_or_zero();
-                acc += 0.5 * theta * m.z;
-                cdf.push(acc);
-                arcs.push((theta, w, m));
-            }
-            // Normalised by the running sum itself (not by E⊥ from `lambert`): a sum of
-            // non-negative terms is monotone in floating point, so every entry stays in
-            // [0, 1] even for a sliver whose E⊥ is subnormal and the two sums differ in
-            // the 7th digit (fuzz finding 31). A sum that underflowed to 0 falls back to
-            // equal sectors.
-            if acc > 0.0 && acc.is_finite() {
-                for c in &mut cdf {
-                    *c /= acc;
-                }
-            } else {
-                for (i, c) in cdf.iter_mut().enumerate() {
-                    *c = (i + 1) as f64 / k as f64;
-                }
-            }
-            if let Some(last) = cdf.last_mut() {
-                *last = 1.0;
-            }
-            Mode::Sectors { cdf, arcs }
-        } else {
-            let c = dirs.iter().sum::<DVec3>();
-            let reference = c.y.atan2_p(c.x);
-            let rel = |d: &DVec3| {
-                let mut a = d.y.atan2_p(d.x) - reference;
-                if a > PI {
-                    a -= TAU;
-                } else if a < -PI {
-                    a += TAU;
-                }
-                a
-            };
-            let phi0 = dirs.iter().map(rel).fold(f64::INFINITY, f64::min);
-            let phi1 = dirs.iter().map(rel).fold(f64::NEG_INFINITY, f64::max);
-            Mode::Azimuth {
-                reference,
-                phi0,
-                phi1,
-            }
-        };
-        Ok(Self {
-            frame,
-            dirs,
-            e_proj: e,
-            mode,
-        })
-    }
-
-    /// The projected solid angle E⊥ = ∫ max(0, cosθ) dω of the polygon above the
-    /// horizon, in sr (the irradiance of an L = 1 emitter).
-    #[must_use]
-    pub fn projected_solid_angle(&self) -> f64 {
-        self.e_proj
-    }
-
-    /// The frame (normal = receiver normal) in which the sampler works.
-    #[must_use]
-    pub fn frame(&self) -> &Frame {
-        &self.frame
-    }
-
-    /// The local unit vector of azimuth φ (relative to `reference`) in the meridian plane.
-    fn meridian(reference: f64, phi: f64) -> (DVec2, DVec3) {
-        let (s, c) = (reference + phi).sin_cos_p();
-        (DVec2::new(c, s), DVec3::new(s, -c, 0.0))
-    }
-
-    /// (F(φ)·E⊥, r_in², r_out²) for the azimuth φ: the projected solid angle of the part
-    /// with azimuth ≤ φ and the radii where the meridian at φ crosses the polygon.
-    fn marginal(&self, reference: f64, phi: f64) -> (f64, f64, f64) {
-        let (dir, n) = Self::meridian(reference, phi);
-        let part = clip(&self.dirs, n);
-        let mut lo = f64::INFINITY;
-        let mut hi = 0.0_f64;
-        for v in &part {
-            if n.dot(*v).abs() <= 1e-12 * v.length() && v.truncate().dot(dir) >= -1e-12 {
-                let r2 = v.truncate().length_squared() / v.length_squared();
-                lo = lo.min(r2);
-                hi = hi.max(r2);
-            }
-        }
-        if lo > hi {
-            lo = hi;
-        }
-        let e = if part.len() >= 3 {
-            lambert(&part).abs()
-        } else {
-            0.0
-        };
-        (e, lo, hi)
-    }
-
-    /// A direction (world space) with pdf cosθ/E⊥ over the clipped polygon.
-    /// The pdf is 0 for a sample exactly on the horizon (valid, zero contribution).
-    #[must_use]
-    pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
-        let local = match &self.mode {
-            Mode::Sectors { cdf, arcs } => {
-                let (k, t) = pick(cdf, u[0]);
-                let (theta, w, _) = arcs[k];
-                let (st, ct) = (t * theta).sin_cos_p();
-                let q = u[1].max(0.0).sqrt() * (ct * self.dirs[k] + st * w);
-                let r2 = (q.x * q.x + q.y * q.y).min(1.0);
-                DVec3::new(q.x, q.y, safe_sqrt(1.0 - r2))
-            }
-            Mode::Azimuth {
-                reference,
-                phi0,
-                phi1,
-            } => {
-                let target = u[0] * self.e_proj;
-                let (mut a, mut b) = (*phi0, *phi1);
-                let mut phi = 0.5 * (a + b);
-                for _ in 0..100 {
-                    let (f, lo, hi) = self.marginal(*reference, phi);
-                    let g = f - target;
-                    if g > 0.0 {
-                        b = phi;
-                    } else {
-                        a = phi;
-                    }
-                    let d = 0.5 * (hi - lo);
-                    let mut next = if d > 0.0 { phi - g / d } else { f64::NAN };
-                    if !(next > a && next < b) {
-                        next = 0.5 * (a + b);
-                    }
-                    if (next - phi).abs() <= 1e-15 * (1.0 + phi.abs()) || b - a <= 1e-15 {
-                        phi = next;
-                        break;
-                    }
-                    phi = next;
-                }
-                let (_, lo, hi) = self.marginal(*reference, phi);
-                let r2 = (lo + u[1] * (hi - lo)).clamp(0.0, 1.0);
-                let (dir, _) = Self::meridian(*reference, phi);
-                let r = r2.sqrt();
-                DVec3::new(r * dir.x, r * dir.y, safe_sqrt(1.0 - r2))
-            }
-        };
-        DirectionSample {
-            dir: self.frame.to_world(local),
-            pdf: local.z / self.e_proj,
-        }
-    }
-
-    /// Whether the local direction lies in the clipped polygon.
-    fn contains_local(&self, d: DVec3) -> bool {
-        let k = self.dirs.len();
-        d.z >= 0.0 && (0..k).all(|i| self.dirs[i].cross(self.dirs[(i + 1) % k]).dot(d) >= -1e-12)
-    }
-
-    /// The pdf max(0, cosθ)/E⊥ inside the clipped polygon, 0 outside.
-    #[must_use]
-    pub fn pdf(&self, dir: DVec3) -> f64 {
-        let d = self.frame.to_local(dir);
-        if self.contains_local(d) {
-            d.z.max(0.0) / self.e_proj
-        } else {
-            0.0
-        }
-    }
-
-    /// Inverse of [`ProjectedPolygon::sample`] for a world direction; `None` outside.
-    #[must_use]
-    pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
-        let d = self.frame.to_local(crate::geometry::try_unit(dir)?);
-        if !self.contains_local(d) {
-            return None;
-        }
-        match &self.mode {
-            Mode::Sectors { cdf, arcs } => {
-                // The sector whose azimuth range holds d.
-                let k = (0..arcs.len()).find(|&i| {
-                    if arcs[i].2.z <= 0.0 {
-                        return false;
-                    }
-                    let (a, b) = (self.dirs[i], self.dirs[(i + 1) % arcs.len()]);
-                    a.cross(d).z >= -1e-15 && d.cross(b).z >= -1e-15
-                })?;
-                let (theta, _, m) = arcs[k];
-                // The flat point q in edge k's plane that projects to (d.x, d.y).
-                let q = DVec3::new(d.x, d.y, -(m.x * d.x + m.y * d.y) / m.z);
-                let t = if theta > 0.0 {
-                    (angle_between(self.dirs[k], q) / theta).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let lo = if k == 0 { 0.0 } else { cdf[k - 1] };
-                Some([lo + (cdf[k] - lo) * t, q.length_squared().min(1.0)])
-            }
-            Mode::Azimuth { reference, .. } => {
-                let mut phi = d.y.atan2_p(d.x) - reference;
-                if phi > PI {
-                    phi -= TAU;
-                } else if phi < -PI {
-                    phi += TAU;
-                }
-                let (f, lo, hi) = self.marginal(*reference, phi);
-                let r2 = d.x * d.x + d.y * d.y;
-                let u1 = if hi > lo {
-                    ((r2 - lo) / (hi - lo)).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                Some([(f / self.e_proj).clamp(0.0, 1.0), u1])
-            }
-        }
-    }
 }

@@ -15,9 +15,16 @@
 //! (Van Oosterom–Strackee over a fan about the foot of P), accurate for tiny and thin
 //! rectangles and in [0, 2π] even for P within rounding of the rectangle's plane; x_u and y_v are clamped to the
 //! rectangle so that no sample leaves it and none is a NaN.
+//!
+//! Domain: the map is used for Ω ≥ [`SMALL_SOLID_ANGLE`] (1e-3 sr), where it is
+//! unbiased to ~1e-12; its angle u₀Ω − k (k ≈ π) rounds to ~ε·π/Ω relative, which
+//! biases smaller rectangles (−0.19 % at side 2⁻²⁰ seen from 1, −45 % at 2⁻²⁴). Below
+//! that solid angle the sampler draws uniform area points with their exact pdf
+//! r²/(A |cosθₒ|) (see [`super::small`]): unbiased, but not uniform in solid angle.
 use crate::math::Portable as _;
 
 use super::DirectionSample;
+use super::small::{SMALL_SOLID_ANGLE, SmallPlanar};
 use crate::error::{Error, Result, finite_vec};
 use crate::geometry::Rectangle;
 use crate::math::{angle_between, safe_sqrt};
@@ -27,7 +34,7 @@ use std::f64::consts::TAU;
 /// The constants of one (rectangle, receiver point) pair, computed once by
 /// [`SphericalRectangle::new`]; a sample then costs one sin/cos pair and three
 /// square roots.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SphericalRectangle {
     o: DVec3,
     x: DVec3,
@@ -47,6 +54,8 @@ pub struct SphericalRectangle {
     solid_angle: f64,
     /// The power of two the local coordinates are measured in.
     len: f64,
+    /// Area sampling with the exact pdf below [`super::small::SMALL_SOLID_ANGLE`].
+    small: Option<Box<SmallPlanar>>,
 }
 
 impl SphericalRectangle {
@@ -114,9 +123,19 @@ impl SphericalRectangle {
         let n3 = v01.cross(v00).normalize();
         let g2 = angle_between(-n2, n3);
         let g3 = angle_between(-n3, n0);
+        // Below 1e-3 sr the map's u·Ω − k (k ≈ π) rounds to ~ε·π/Ω relative: area
+        // sampling with the exact pdf instead (see `small`).
+        // e1, e2: the exact edges from above.
+        let small = if omega < SMALL_SOLID_ANGLE {
+            SmallPlanar::rectangle(p, rect.corner(), e1, e2).map(Box::new)
+        } else {
+            None
+        };
         // Within rounding of the plane the edge-plane normals are not defined: the map
         // cannot be set up (the solid angle is then negligible, below ~1e-280 sr).
-        if !(n0.is_finite() && n2.is_finite() && n3.is_finite() && (g2 + g3).is_finite()) {
+        if small.is_none()
+            && !(n0.is_finite() && n2.is_finite() && n3.is_finite() && (g2 + g3).is_finite())
+        {
             return Err(Error::invalid(
                 "point",
                 "too close to the plane of the rectangle to sample its solid angle",
@@ -139,6 +158,7 @@ impl SphericalRectangle {
             n0,
             solid_angle: omega,
             len,
+            small,
         })
     }
 
@@ -148,10 +168,19 @@ impl SphericalRectangle {
         self.solid_angle
     }
 
+    /// The sampler's domain, as one sentence (for the estimators' descriptions).
+    #[must_use]
+    pub fn domain() -> &'static str {
+        "uniform in solid angle (Urena et al. 2013) for rectangles of at least 1e-3 sr, unbiased to ~1e-12; smaller ones by area points with the exact pdf r^2/(A cos_o)"
+    }
+
     /// The point on the rectangle for u (Ureña et al. 2013, Algorithm 1); uniform in
     /// solid angle with pdf 1/Ω sr⁻¹.
     #[must_use]
     pub fn sample_point(&self, u: [f64; 2]) -> DVec3 {
+        if let Some(s) = &self.small {
+            return self.o + s.relative_point(u);
+        }
         let au = u[0] * self.solid_angle - self.k;
         let (sa, ca) = au.sin_cos_p();
         let fu = (ca * self.b0 - self.b1) / sa;
@@ -176,9 +205,12 @@ impl SphericalRectangle {
         self.o + (xu * self.x + yv * self.y + self.z0 * self.z) * self.len
     }
 
-    /// The sampled direction and its pdf 1/Ω.
+    /// The sampled direction and its pdf 1/Ω (r²/(A |cosθₒ|) below 1e-3 sr).
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
+        if let Some(s) = &self.small {
+            return s.sample(u);
+        }
         // The clamps keep the point on the rectangle; should rounding still leave a
         // vector that cannot be normalised (P within rounding of a corner), take the
         // direction to the rectangle's centre, which lies inside the spherical rectangle.
@@ -203,6 +235,31 @@ impl SphericalRectangle {
         }
     }
 
+    /// The prepared constants for the batched kernel (`estimate::batch::rectangle`):
+    /// the local frame (x, y, z), the bounds x₀, x₁, y₀, y₁, z₀ (in units of a power of
+    /// two, so of order 1), b₀, b₁, k and Ω; `None` below [`SMALL_SOLID_ANGLE`], where
+    /// the sampler draws area points instead.
+    #[must_use]
+    pub(crate) fn batch_constants(&self) -> Option<([DVec3; 3], [f64; 9])> {
+        if self.small.is_some() {
+            return None;
+        }
+        Some((
+            [self.x, self.y, self.z],
+            [
+                self.x0,
+                self.x1,
+                self.y0,
+                self.y1,
+                self.z0,
+                self.b0,
+                self.b1,
+                self.k,
+                self.solid_angle,
+            ],
+        ))
+    }
+
     /// Local (x, y) where the ray from P along `dir` meets the rectangle's plane, if it
     /// does (in front of P).
     fn hit(&self, dir: DVec3) -> Option<(f64, f64)> {
@@ -218,15 +275,22 @@ impl SphericalRectangle {
     /// the rectangle's size).
     #[must_use]
     pub fn contains(&self, dir: DVec3) -> bool {
+        if let Some(s) = &self.small {
+            return crate::geometry::try_unit(dir).is_some_and(|d| s.contains(d));
+        }
         let tol = 1e-12 * (self.x1 - self.x0).max(self.y1 - self.y0);
         self.hit(dir).is_some_and(|(x, y)| {
             x >= self.x0 - tol && x <= self.x1 + tol && y >= self.y0 - tol && y <= self.y1 + tol
         })
     }
 
-    /// The pdf: 1/Ω for directions towards the rectangle, else 0.
+    /// The pdf: 1/Ω for directions towards the rectangle (r²/(A |cosθₒ|) below
+    /// 1e-3 sr), else 0.
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
+        if let Some(s) = &self.small {
+            return s.pdf(dir);
+        }
         if self.contains(dir) {
             1.0 / self.solid_angle
         } else {
@@ -239,6 +303,9 @@ impl SphericalRectangle {
     /// over Ω, u₁ = (h − h₀)/(h₁ − h₀).
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
+        if let Some(s) = &self.small {
+            return s.invert(dir);
+        }
         if !self.contains(dir) {
             return None;
         }

@@ -20,8 +20,17 @@
 //! the triangle. This is the same map as Arvo's (and as the stable variant of Peters
 //! 2021, "BRDF importance sampling for polygonal lights", which also avoids the angle
 //! sum); [`SphericalTriangle::invert`] inverts both.
+//!
+//! **Domain.** Both maps place C′ by the angle u₀Ω of a sub-triangle whose vertex
+//! directions differ by ~√Ω: for Ω below [`SMALL_SOLID_ANGLE`] (1e-3 sr) their
+//! rounding biases the samples (the stable map by 3e-10 to 2e-9 on tiny shapes, Arvo's
+//! by far more: +111 % on a grazing 1e-9 rectangle). Below that solid angle both draw
+//! uniform area points with their exact pdf r²/(A |cosθₒ|) instead (see
+//! [`super::small`]): unbiased, not uniform in solid angle; [`SphericalTriangle::is_small`]
+//! says which.
 use crate::math::Portable as _;
 
+use super::small::{SMALL_SOLID_ANGLE, SmallPlanar};
 use super::{DirectionSample, triangle_solid_angle, unit_difference};
 use crate::error::{Error, Result, finite_vec};
 use crate::geometry::{Triangle, unit};
@@ -32,7 +41,7 @@ use std::f64::consts::PI;
 /// The constants of one (triangle, receiver point) pair, computed once by
 /// [`SphericalTriangle::new`]; each sample then costs a few products, one sin/cos pair
 /// and one atan2 (stable) or two sin/cos pairs (Arvo).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SphericalTriangle {
     a: DVec3,
     b: DVec3,
@@ -49,6 +58,8 @@ pub struct SphericalTriangle {
     sin_alpha: f64,
     cos_c: f64,
     arvo_area: f64,
+    /// Area sampling with the exact pdf below [`super::small::SMALL_SOLID_ANGLE`].
+    small: Option<Box<SmallPlanar>>,
 }
 
 impl SphericalTriangle {
@@ -89,6 +100,11 @@ impl SphericalTriangle {
                 "in the plane of the triangle (zero solid angle)",
             ));
         }
+        let small = if omega < SMALL_SOLID_ANGLE {
+            SmallPlanar::triangle(p, v0, v1 - v0, v2 - v0).map(Box::new)
+        } else {
+            None
+        };
         if e1.cross(e2).dot(a) < 0.0 {
             std::mem::swap(&mut b, &mut c);
             std::mem::swap(&mut e1, &mut e2);
@@ -136,6 +152,7 @@ impl SphericalTriangle {
             sin_alpha,
             cos_c: ua.dot(ub),
             arvo_area: alpha + beta + gamma - PI,
+            small,
         })
     }
 
@@ -152,6 +169,19 @@ impl SphericalTriangle {
         self.arvo_area
     }
 
+    /// Whether the triangle subtends less than [`SMALL_SOLID_ANGLE`] and is sampled by
+    /// area with the exact pdf r²/(A |cosθₒ|) instead of uniformly in solid angle.
+    #[must_use]
+    pub fn is_small(&self) -> bool {
+        self.small.is_some()
+    }
+
+    /// The domain of the maps, as one sentence.
+    #[must_use]
+    pub fn domain() -> &'static str {
+        "uniform in solid angle for triangles of at least 1e-3 sr (stable map unbiased to ~1e-12); smaller ones by area points with the exact pdf r^2/(A cos_o)"
+    }
+
     /// The three unit vertex directions, in the (possibly swapped) order used by the
     /// maps: det(A, B, C) > 0.
     #[must_use]
@@ -160,9 +190,12 @@ impl SphericalTriangle {
     }
 
     /// Uniform direction in the spherical triangle by the stable map (see the module
-    /// doc); pdf = 1/Ω sr⁻¹. Finite for every u ∈ [0, 1]².
+    /// doc); pdf = 1/Ω sr⁻¹ (below 1e-3 sr an area point, pdf r²/(A |cosθₒ|)). Finite for every u ∈ [0, 1]².
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
+        if let Some(s) = &self.small {
+            return s.sample(u);
+        }
         let psi = 0.5 * u[0] * self.solid_angle;
         let (sp, cp) = psi.sin_cos_p();
         let half = (self.k * sp)
@@ -207,6 +240,9 @@ impl SphericalTriangle {
     /// samples drift from uniform: use [`SphericalTriangle::sample`].
     #[must_use]
     pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
+        if let Some(s) = &self.small {
+            return s.sample(u);
+        }
         let area = u[0] * self.arvo_area;
         let (s, t) = (area - self.alpha).sin_cos_p();
         let uu = t - self.cos_alpha;
@@ -234,6 +270,9 @@ impl SphericalTriangle {
     /// Whether the unit direction lies in the spherical triangle (within 1e-12).
     #[must_use]
     pub fn contains(&self, dir: DVec3) -> bool {
+        if let Some(s) = &self.small {
+            return s.contains(dir);
+        }
         let tol = -1e-12;
         self.a.cross(self.b).dot(dir) >= tol
             && self.b.cross(self.c).dot(dir) >= tol
@@ -243,6 +282,9 @@ impl SphericalTriangle {
     /// The pdf of both maps: 1/Ω inside the triangle, 0 outside.
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
+        if let Some(s) = &self.small {
+            return s.pdf(dir);
+        }
         if self.contains(dir) {
             1.0 / self.solid_angle
         } else {
@@ -254,6 +296,9 @@ impl SphericalTriangle {
     /// exact arithmetic, [`SphericalTriangle::sample_arvo`]); `None` outside.
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
+        if let Some(s) = &self.small {
+            return s.invert(dir);
+        }
         let p = crate::geometry::try_unit(dir)?;
         if !self.contains(p) {
             return None;

@@ -420,7 +420,7 @@ pub fn naive_theta_phi_pdf() -> f64 {
 
 /// What the naive (θ, φ) estimator of the irradiance E = ∫ L cosθ dω converges to
 /// for a uniform sky of radiance L₀ (W m⁻² sr⁻¹):
-/// ∫₀^{2π} ∫₀^{π/2} L₀ cosθ dθ dφ = 2π L₀ [sinθ]₀^{π/2} = 2π L₀ (W m⁻²),
+/// ∫₀^{2π} ∫₀^{π/2} L₀ cosθ dθ dφ = 2π L₀ \[sinθ\]₀^{π/2} = 2π L₀ (W m⁻²),
 /// twice the true E = π L₀.
 ///
 /// ```

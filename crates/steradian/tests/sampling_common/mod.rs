@@ -5,7 +5,6 @@
 
 use rand_core::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
-use statrs::distribution::{ChiSquared, ContinuousCDF};
 use steradian::DVec3;
 use steradian::sampling::Frame;
 
@@ -70,52 +69,10 @@ pub fn dir_of(frame: &Frame, theta: f64, phi: f64) -> DVec3 {
     frame.to_world(DVec3::new(st * cp, st * sp, ct))
 }
 
-/// Adaptive 2-D Gauss–Legendre integral of f over a rectangle (splits into quarters
-/// until the 5-point and split estimates agree to `tol`, at most `depth` levels).
-fn adaptive(
-    f: &dyn Fn(f64, f64) -> f64,
-    x: (f64, f64),
-    y: (f64, f64),
-    whole: f64,
-    tol: f64,
-    depth: u32,
-    gl: &[(f64, f64)],
-) -> f64 {
-    let q = |x: (f64, f64), y: (f64, f64)| {
-        let (hx, hy) = (x.1 - x.0, y.1 - y.0);
-        let mut s = 0.0;
-        for &(a, wa) in gl {
-            for &(b, wb) in gl {
-                s += wa * wb * f(x.0 + 0.5 * hx * (a + 1.0), y.0 + 0.5 * hy * (b + 1.0));
-            }
-        }
-        0.25 * hx * hy * s
-    };
-    let xm = 0.5 * (x.0 + x.1);
-    let ym = 0.5 * (y.0 + y.1);
-    let parts = [
-        ((x.0, xm), (y.0, ym)),
-        ((xm, x.1), (y.0, ym)),
-        ((x.0, xm), (ym, y.1)),
-        ((xm, x.1), (ym, y.1)),
-    ];
-    let vals: Vec<f64> = parts.iter().map(|&(a, b)| q(a, b)).collect();
-    let split: f64 = vals.iter().sum();
-    if depth == 0 || (split - whole).abs() <= tol {
-        return split;
-    }
-    parts
-        .iter()
-        .zip(vals)
-        .map(|(&(a, b), v)| adaptive(f, a, b, v, tol * 0.25, depth - 1, gl))
-        .sum()
-}
-
 /// χ² goodness of fit of direction samples against `pdf` (sr⁻¹) on a histogram of
-/// (θ, φ) in `frame`, θ ∈ [0, θmax] with `nt` bins, φ ∈ [0, 2π) with `np` bins.
-/// Expected counts integrate pdf·sinθ over each bin adaptively; bins with expected < 5
-/// are pooled. Samples beyond θmax, and the expected mass there, form one more bin.
-/// Returns the p-value.
+/// (θ, φ) in `frame`, θ ∈ [0, θmax] with `nt` bins, φ ∈ [0, 2π) with `np` bins; samples
+/// beyond θmax form one more bin. Returns the p-value (0 when samples fall where the pdf
+/// has no mass). The same test a crate user runs: `steradian::check::direction_chi2`.
 pub fn chi2_pvalue(
     samples: &[DVec3],
     pdf: &dyn Fn(DVec3) -> f64,
@@ -124,61 +81,7 @@ pub fn chi2_pvalue(
     nt: usize,
     np: usize,
 ) -> f64 {
-    let n = samples.len() as f64;
-    let mut observed = vec![0.0; nt * np + 1];
-    for s in samples {
-        let l = frame.to_local(*s);
-        let theta = (l.x.hypot(l.y)).atan2(l.z);
-        let mut phi = l.y.atan2(l.x);
-        if phi < 0.0 {
-            phi += std::f64::consts::TAU;
-        }
-        if theta > theta_max {
-            observed[nt * np] += 1.0;
-            continue;
-        }
-        let i = ((theta / theta_max * nt as f64) as usize).min(nt - 1);
-        let j = ((phi / std::f64::consts::TAU * np as f64) as usize).min(np - 1);
-        observed[i * np + j] += 1.0;
-    }
-    let gl = gauss_legendre(4);
-    let f = |t: f64, p: f64| pdf(dir_of(frame, t, p)) * t.sin();
-    let mut expected = vec![0.0; nt * np + 1];
-    let dt = theta_max / nt as f64;
-    let dp = std::f64::consts::TAU / np as f64;
-    let mut total = 0.0;
-    for i in 0..nt {
-        for j in 0..np {
-            let x = (i as f64 * dt, (i + 1) as f64 * dt);
-            let y = (j as f64 * dp, (j + 1) as f64 * dp);
-            let whole = integrate_2d(&f, x, y, 4, 1);
-            let e = adaptive(&f, x, y, whole, 1e-4 / n, 7, &gl);
-            expected[i * np + j] = e * n;
-            total += e;
-        }
-    }
-    expected[nt * np] = ((1.0 - total) * n).max(0.0);
-    // Pool the small bins.
-    let (mut chi2, mut dof) = (0.0, 0usize);
-    let (mut pool_o, mut pool_e) = (0.0, 0.0);
-    for (o, e) in observed.iter().zip(&expected) {
-        if *e < 5.0 {
-            pool_o += o;
-            pool_e += e;
-        } else {
-            chi2 += (o - e) * (o - e) / e;
-            dof += 1;
-        }
-    }
-    if pool_e >= 5.0 {
-        chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
-        dof += 1;
-    } else if pool_o > 0.0 && pool_e < 1e-3 {
-        // Samples where the pdf says there is no mass: a failure.
-        return 0.0;
-    }
-    let dist = ChiSquared::new((dof - 1) as f64).expect("dof > 0");
-    1.0 - dist.cdf(chi2)
+    steradian::check::direction_chi2(samples, pdf, frame, theta_max, nt, np).map_or(0.0, |r| r.2)
 }
 
 /// A seeded stream of uniform u ∈ [0, 1)² for the tests.

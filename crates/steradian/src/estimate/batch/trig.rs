@@ -1,0 +1,90 @@
+//! Fixed polynomial sine and cosine for the batched kernels: branch-free, no fused
+//! multiply-add, one fixed order of operations, so that native and wasm32 builds give
+//! the same bits (GUIDE: same bits native and wasm) and four lanes vectorise.
+
+use std::f64::consts::TAU;
+
+// Taylor coefficients (−1)ᵏ/(2k+1)! and (−1)ᵏ/(2k)!, correctly rounded.
+const S3: f64 = -1.0 / 6.0;
+const S5: f64 = 1.0 / 120.0;
+const S7: f64 = -1.0 / 5040.0;
+const S9: f64 = 1.0 / 362_880.0;
+const S11: f64 = -1.0 / 39_916_800.0;
+const S13: f64 = 1.0 / 6_227_020_800.0;
+const S15: f64 = -1.0 / 1_307_674_368_000.0;
+const C2: f64 = -0.5;
+const C4: f64 = 1.0 / 24.0;
+const C6: f64 = -1.0 / 720.0;
+const C8: f64 = 1.0 / 40_320.0;
+const C10: f64 = -1.0 / 3_628_800.0;
+const C12: f64 = 1.0 / 479_001_600.0;
+const C14: f64 = -1.0 / 87_178_291_200.0;
+const C16: f64 = 1.0 / 20_922_789_888_000.0;
+
+/// (sin x, cos x) for |x| ≤ π/4 (radians): the Taylor polynomials through x¹⁵ and x¹⁶
+/// in Horner form in x². The first omitted terms, x¹⁷/17! and x¹⁸/18!, are below
+/// 5e-17 at π/4, so the error is a few ulps (tested against `math::Portable`).
+#[must_use]
+#[inline]
+pub fn sin_cos_quarter(x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    let ps = S3 + x2 * (S5 + x2 * (S7 + x2 * (S9 + x2 * (S11 + x2 * (S13 + x2 * S15)))));
+    let pc = C4 + x2 * (C6 + x2 * (C8 + x2 * (C10 + x2 * (C12 + x2 * (C14 + x2 * C16)))));
+    let s = x + (x * x2) * ps;
+    let c = 1.0 + x2 * (C2 + x2 * pc);
+    (s, c)
+}
+
+/// (sin 2πu, cos 2πu) for u in [0, 1] (turns): u is reduced exactly to
+/// f = u − q/4 ∈ [−1/8, 1/8] with q = ⌊4u + ½⌋ (the subtraction is exact by Sterbenz's
+/// lemma), the quarter polynomials are taken at 2πf, and the quadrant q mod 4 rotates
+/// them by selects, not branches.
+#[must_use]
+#[inline]
+#[allow(clippy::float_cmp)] // m is an exact small integer in [0, 3]
+pub fn sin_cos_turns(u: f64) -> (f64, f64) {
+    let q = (4.0 * u + 0.5).floor();
+    let f = u - 0.25 * q;
+    let (s, c) = sin_cos_quarter(TAU * f);
+    // q mod 4 from q ∈ [0, 4]: 0 → (s, c), 1 → (c, −s), 2 → (−s, −c), 3 → (−c, s).
+    let m = q - 4.0 * (0.25 * q).floor();
+    let odd = m == 1.0 || m == 3.0;
+    let (a, b) = if odd { (c, s) } else { (s, c) };
+    let sin_sign = if m >= 2.0 { -1.0 } else { 1.0 };
+    let cos_sign = if m == 1.0 || m == 2.0 { -1.0 } else { 1.0 };
+    (sin_sign * a, cos_sign * b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Portable as _;
+
+    /// Distance in units of 2⁻⁵³ (half an ulp of 1) between two values of size ≤ 1.
+    fn err(a: f64, b: f64) -> f64 {
+        (a - b).abs() * (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn quarter_and_turn_polynomials_match_libm_within_a_few_ulps() {
+        let mut worst: f64 = 0.0;
+        for i in 0..=200_000u32 {
+            let u = f64::from(i) / 200_000.0;
+            let (s, c) = sin_cos_turns(u);
+            let (s0, c0) = (TAU * u).sin_cos_p();
+            // 2πu itself is rounded: allow its rounding (≤ 2π·2⁻⁵³ ≈ 7 units) on top.
+            worst = worst.max(err(s, s0)).max(err(c, c0));
+            let x = (u - 0.5) * std::f64::consts::FRAC_PI_2;
+            let (sq, cq) = sin_cos_quarter(x);
+            let (s1, c1) = x.sin_cos_p();
+            assert!(err(sq, s1) <= 4.0 && err(cq, c1) <= 4.0, "quarter at {x}");
+        }
+        assert!(worst <= 12.0, "turns: worst {worst} units of 2^-53");
+        // The quadrant selects: exact values at the quarter turns.
+        assert_eq!(sin_cos_turns(0.0), (0.0, 1.0), "0");
+        assert_eq!(sin_cos_turns(0.25), (1.0, 0.0), "1/4");
+        assert_eq!(sin_cos_turns(0.5), (0.0, -1.0), "1/2");
+        assert_eq!(sin_cos_turns(0.75), (-1.0, 0.0), "3/4");
+        assert_eq!(sin_cos_turns(1.0), (0.0, 1.0), "1");
+    }
+}
