@@ -22,9 +22,18 @@ fn set<'a>(k: &[&'a str]) -> BTreeSet<&'a str> {
 #[test]
 fn eval_json_of_a_sky_only_scene_has_the_contract_keys() {
     let v = eval_json(&format!("{HEAD}[sky]\nmodel = \"uniform\"\n"));
-    assert_eq!(keys(&v), set(&["emitters", "sky", "irradiance"]), "{v}");
+    let top = [
+        "emitters",
+        "sky",
+        "irradiance",
+        "occluders",
+        "error_bound",
+        "occlusion",
+    ];
+    assert_eq!(keys(&v), set(&top), "{v}");
     assert_eq!(v["emitters"], serde_json::json!([]), "no emitters");
-    assert_eq!(keys(&v["sky"]), set(&["irradiance", "method"]), "{v}");
+    let sky = ["irradiance", "method", "unoccluded_irradiance"];
+    assert_eq!(keys(&v["sky"]), set(&sky), "{v}");
     assert!(v["sky"]["method"].is_string(), "method is a string");
     assert!(v["irradiance"].is_f64(), "total is a number");
 }
@@ -44,7 +53,15 @@ fn eval_json_of_the_mixed_scene() {
     assert!(run.stderr.is_empty(), "quiet stderr: {}", run.stderr);
     assert_eq!(run.stdout.lines().count(), 1, "one JSON line");
     let v: Value = serde_json::from_str(&run.stdout).unwrap();
-    assert_eq!(keys(&v), set(&["emitters", "sky", "irradiance"]), "{v}");
+    let top = [
+        "emitters",
+        "sky",
+        "irradiance",
+        "occluders",
+        "error_bound",
+        "occlusion",
+    ];
+    assert_eq!(keys(&v), set(&top), "{v}");
     let emitters = v["emitters"].as_array().unwrap();
     assert_eq!(emitters.len(), 4, "four emitters");
     let shapes: Vec<&str> = emitters
@@ -60,7 +77,15 @@ fn eval_json_of_the_mixed_scene() {
     for (i, e) in emitters.iter().enumerate() {
         assert_eq!(
             keys(e),
-            set(&["index", "shape", "solid_angle", "irradiance", "method"]),
+            set(&[
+                "index",
+                "shape",
+                "solid_angle",
+                "irradiance",
+                "method",
+                "visible_solid_angle",
+                "unoccluded_irradiance"
+            ]),
             "{e}"
         );
         assert_eq!(e["index"].as_u64(), Some(i as u64), "index");
@@ -73,12 +98,16 @@ fn eval_json_of_the_mixed_scene() {
     }
     let total = v["irradiance"].as_f64().unwrap();
     assert!(rel_err(total, sum) < 1e-15, "total {total} = sum {sum}");
-    // The cos θ sky of L0 = 0.2: E = 2π L0 / 3.
-    let sky = v["sky"]["irradiance"].as_f64().unwrap();
+    // The cos θ sky of L0 = 0.2 with nothing in the way: E = 2π L0 / 3; the lamps hide
+    // some of it.
+    let whole = v["sky"]["unoccluded_irradiance"].as_f64().unwrap();
     assert!(
-        rel_err(sky, 0.4 * std::f64::consts::PI / 3.0) < 1e-15,
-        "sky {sky}"
+        rel_err(whole, 0.4 * std::f64::consts::PI / 3.0) < 1e-15,
+        "sky {whole}"
     );
+    let sky = v["sky"]["irradiance"].as_f64().unwrap();
+    assert!(sky < whole, "the lamps hide part of the sky: {sky}");
+    assert_eq!(v["occlusion"], Value::Bool(true), "occlusion");
 }
 
 #[test]
@@ -514,8 +543,8 @@ fn malformed() -> Vec<(&'static str, Input, &'static str)> {
             "emitter[0]: receiver is inside the sphere",
         ),
         (
-            "receiver on a sphere",
-            em("shape = \"sphere\"\ncenter = [0, 0, 2]\nradius = 2"),
+            "receiver just inside a sphere (touching is legal)",
+            em("shape = \"sphere\"\ncenter = [0, 0, 2]\nradius = 2.0000001"),
             "emitter[0]: receiver is inside the sphere",
         ),
         (

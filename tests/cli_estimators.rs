@@ -44,6 +44,7 @@ fn estimators_lists_every_name_with_one_line() {
             "theta-phi",
             "theta-phi-naive",
             "area",
+            "area-no-visibility",
             "solid-angle",
             "spherical-triangle-arvo",
             "projected-solid-angle",
@@ -56,7 +57,7 @@ fn estimators_lists_every_name_with_one_line() {
 }
 
 #[test]
-fn converge_json_has_the_contract_shape_and_doubling_rows() {
+fn converge_json_has_the_contract_shape_and_power_of_two_sobol_rows() {
     let s = square();
     let out = run_ok(&[
         "converge",
@@ -76,11 +77,19 @@ fn converge_json_has_the_contract_shape_and_doubling_rows() {
     let v: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(
         keys(&v),
-        set(&["reference", "estimator", "points", "slope", "rows"]),
+        set(&[
+            "reference",
+            "estimator",
+            "points",
+            "levels",
+            "slope",
+            "rows"
+        ]),
         "{v}"
     );
     assert_eq!(v["estimator"], "area", "estimator name");
     assert_eq!(v["points"], "sobol", "points name");
+    assert_eq!(v["levels"], "powers of 2", "Sobol' levels are nets");
     let exact = 0.752_274_688_454_107;
     assert!(
         (v["reference"].as_f64().unwrap() - exact).abs() < 1e-14,
@@ -91,10 +100,12 @@ fn converge_json_has_the_contract_shape_and_doubling_rows() {
         .iter()
         .map(|r| r["samples"].as_u64().unwrap())
         .collect();
+    // Sobol' levels are powers of two (complete nets), the last at most --samples.
+    assert_eq!(v["levels"], "powers of 2", "level rule");
     assert_eq!(
         n,
-        [1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1000],
-        "N doubles to --samples"
+        [1, 2, 4, 8, 16, 32, 64, 128, 256, 512],
+        "Sobol' N runs over the powers of two up to --samples"
     );
     for r in rows {
         assert_eq!(
@@ -155,8 +166,8 @@ fn compare_json_lists_every_applicable_pair_with_the_contract_keys() {
     let v: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(keys(&v), set(&["reference", "rows"]), "{v}");
     let rows = v["rows"].as_array().unwrap();
-    // 9 Monte Carlo estimators x 3 point sets + 2 quadrature rules on their grid.
-    assert_eq!(rows.len(), 29, "every pair applies to the unit square");
+    // 10 Monte Carlo estimators x 3 point sets + 2 quadrature rules on their grid.
+    assert_eq!(rows.len(), 32, "every pair applies to the unit square");
     for r in rows {
         assert_eq!(
             keys(r),

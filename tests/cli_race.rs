@@ -98,8 +98,9 @@ fn default_output_is_unchanged_by_the_new_options() {
         "--points",
         "random,jittered,sobol,grid",
         "--estimators",
-        "uniform-hemisphere,cosine-hemisphere,theta-phi,theta-phi-naive,area,solid-angle,\
-         spherical-triangle-arvo,projected-solid-angle,mis,quadrature-midpoint,quadrature-gauss",
+        "uniform-hemisphere,cosine-hemisphere,theta-phi,theta-phi-naive,area,area-no-visibility,\
+         solid-angle,spherical-triangle-arvo,projected-solid-angle,mis,quadrature-midpoint,\
+         quadrature-gauss",
     ]);
     assert_eq!(all, everything, "naming everything is the default");
 }

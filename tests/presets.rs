@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 use steradian::scene::Scene;
 
-const REQUIRED: [&str; 14] = [
+const REQUIRED: [&str; 18] = [
     "fig2_solid_angle",
     "fig3_small_patch",
     "fig4_footprint",
@@ -26,6 +26,10 @@ const REQUIRED: [&str; 14] = [
     "grazing_light",
     "thin_edge_on_rectangle",
     "small_triangle",
+    "lamp_under_sky",
+    "two_lamps",
+    "window",
+    "sun_and_lamp",
 ];
 
 fn presets() -> Vec<PathBuf> {
@@ -106,7 +110,7 @@ fn every_preset_parses_with_title_and_description() {
 
 #[test]
 fn rectangle_light_is_the_reference_scene() {
-    let s = Scene::from_path(&preset("rectangle_light")).unwrap();
+    let s = Scene::from_path(preset("rectangle_light")).unwrap();
     let u = Scene::unit_square();
     assert_eq!(s.receiver(), u.receiver(), "receiver");
     assert_eq!(s.emitters(), u.emitters(), "emitter");
@@ -159,7 +163,7 @@ fn failure_case_presets_have_their_promised_solid_angles() {
     assert!(rel_err(got, want) < 1e-12, "tiny far Ω = {got}");
 
     // thin_edge_on_rectangle: Ω < 1e-3, seen nearly edge-on.
-    let s = Scene::from_path(&preset("thin_edge_on_rectangle")).unwrap();
+    let s = Scene::from_path(preset("thin_edge_on_rectangle")).unwrap();
     let shape = s.emitters()[0].shape();
     let v: Vec<[f64; 3]> = shape
         .polygon_vertices()
@@ -180,7 +184,7 @@ fn failure_case_presets_have_their_promised_solid_angles() {
     assert!(rel_err(got, want) < 1e-10, "edge-on Ω = {got} vs {want}");
 
     // small_triangle: Ω < 3e-4.
-    let s = Scene::from_path(&preset("small_triangle")).unwrap();
+    let s = Scene::from_path(preset("small_triangle")).unwrap();
     let v: Vec<[f64; 3]> = s.emitters()[0]
         .shape()
         .polygon_vertices()
@@ -213,4 +217,78 @@ fn failure_case_presets_have_their_promised_solid_angles() {
     let want = PI * 2.0 * f(0.5, 0.5, 1.0);
     let got = eval("grazing_light")["irradiance"].as_f64().unwrap();
     assert!(rel_err(got, want) < 1e-12, "grazing E = {got} vs {want}");
+}
+
+/// E⊥ of the rectangle [x0, x1] × [y0, y1] at height h above a receiver at the origin
+/// facing +Z, by Howell's corner factor F(A, B) (normal through a corner) and signed
+/// superposition: E⊥ = π Σ ± F(x/h, y/h), written here independently of the core.
+fn rect_projected(x0: f64, x1: f64, y0: f64, y1: f64, h: f64) -> f64 {
+    let corner = |x: f64, y: f64| {
+        let (a, b) = (x.abs() / h, y.abs() / h);
+        let (qa, qb) = ((1.0 + a * a).sqrt(), (1.0 + b * b).sqrt());
+        let f = (a / qa * (b / qa).atan() + b / qb * (a / qb).atan()) / (2.0 * PI);
+        PI * f * x.signum() * y.signum()
+    };
+    corner(x1, y1) - corner(x0, y1) - corner(x1, y0) + corner(x0, y0)
+}
+
+#[test]
+fn visibility_presets_give_the_physical_values() {
+    // A lamp of the sky's radiance replaces the sky it hides: E = π L0 exactly.
+    let v = eval("lamp_under_sky");
+    let e = v["irradiance"].as_f64().unwrap();
+    assert!(rel_err(e, PI) < 1e-15, "lamp under sky E = {e}");
+    assert_eq!(v["occlusion"], Value::Bool(true), "the lamp hides sky");
+    let lamp = rect_projected(-0.5, 0.5, -0.5, 0.5, 1.0);
+    let sky = v["sky"]["irradiance"].as_f64().unwrap();
+    assert!(rel_err(sky, PI - lamp) < 1e-14, "sky = π − E⊥(lamp): {sky}");
+
+    // The near lamp's projection lies inside the far one's: E = 2 E⊥(near) +
+    // 1·(E⊥(far) − E⊥(near)); the issue's reference is 2.4931.
+    let v = eval("two_lamps");
+    let near = rect_projected(-0.5, 0.5, -0.5, 0.5, 1.0);
+    let far = rect_projected(-2.0, 2.0, -2.0, 2.0, 2.0);
+    let e = v["irradiance"].as_f64().unwrap();
+    assert!(rel_err(e, near + far) < 1e-14, "two lamps E = {e}");
+    assert!((e - 2.4931).abs() < 1e-4, "the issue's value");
+    let part = v["emitters"][1]["irradiance"].as_f64().unwrap();
+    assert!(
+        rel_err(part, far - near) < 1e-14,
+        "far lamp seen around the near one"
+    );
+    let alone = v["emitters"][1]["unoccluded_irradiance"].as_f64().unwrap();
+    assert!(rel_err(alone, far) < 1e-14, "far lamp alone");
+
+    // The window: the sky is seen through the 1 x 1 opening straight ahead (a square
+    // at distance 1 centred on the normal) and beyond the 20 x 20 wall.
+    let v = eval("window");
+    let e = v["irradiance"].as_f64().unwrap();
+    let opening = rect_projected(-0.5, 0.5, -0.5, 0.5, 1.0);
+    let wall = rect_projected(-10.0, 10.0, -10.0, 10.0, 1.0);
+    assert!(rel_err(e, PI - wall + opening) < 1e-13, "window E = {e}");
+
+    // mixed: a cos θ sky behind four lamps that do not overlap each other; the issue's
+    // reference (50 digits, quoted to 5) is 0.94802.
+    let e = eval("mixed")["irradiance"].as_f64().unwrap();
+    assert!((e - 0.94802).abs() < 1e-5, "mixed E = {e}");
+}
+
+#[test]
+fn a_lamp_listed_twice_counts_once() {
+    // Two identical copies of the unit-square lamp: the first listed is in front, the
+    // second wholly hidden (the issue's "2 × E" row).
+    let one = "[receiver]\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n\n[[emitter]]\n\
+               shape = \"rectangle\"\ncorner = [-0.5, -0.5, 1.0]\nedges = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]\n";
+    let v = common::eval_json(&format!(
+        "{one}\n{}",
+        &one[one.find("[[emitter]]").unwrap()..]
+    ));
+    let e = v["irradiance"].as_f64().unwrap();
+    let want = rect_projected(-0.5, 0.5, -0.5, 0.5, 1.0);
+    assert!(rel_err(e, want) < 1e-15, "E = {e} vs {want}");
+    assert_eq!(
+        v["emitters"][1]["irradiance"].as_f64(),
+        Some(0.0),
+        "copy hidden"
+    );
 }

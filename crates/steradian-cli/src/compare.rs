@@ -1,12 +1,18 @@
 //! `steradian compare`: every applicable estimator × point set, speed against accuracy.
 
-use crate::output::{Table, json, num};
-use crate::study_args::{Common, csv_num};
-use serde::Serialize;
-use std::fmt::Write as _;
+use crate::budget;
+use crate::output::{self, Table, num};
+use crate::study_args::Common;
 use steradian::estimate::estimators::EstimatorKind;
+use steradian::estimate::rows::{self, CompareRecord, CompareReport};
+use steradian::estimate::runs::search_budget;
 use steradian::estimate::study;
 use steradian::sampling::points::PointSet;
+use steradian::scene::Scene;
+
+/// The CSV header of `compare --csv` (the fields of [`CompareRecord`]).
+const CSV_HEADER: &str =
+    "estimator,points,mean,rmse,variance_per_sample,ns_per_sample,efficiency,ms_to_rel_1e-3";
 
 /// Arguments of `steradian compare`.
 #[derive(Debug, clap::Args)]
@@ -24,113 +30,115 @@ pub struct Args {
     points: Option<String>,
 }
 
-#[derive(Serialize)]
-struct RowJson<'a> {
-    estimator: &'a str,
-    points: &'a str,
-    mean: f64,
-    rmse: f64,
-    variance_per_sample: f64,
-    ns_per_sample: f64,
-    efficiency: f64,
-    #[serde(rename = "ms_to_rel_1e-3")]
-    ms_to_rel_1e3: Option<f64>,
+/// The Monte Carlo estimators of the `--estimators` filter (all by default) that refuse
+/// `scene`, with the core's reason: `projected-solid-angle (emitter[0].projected-solid-angle: a disk is not a polygon)`.
+fn refusals(scene: &Scene, estimators: Option<&[EstimatorKind]>) -> Vec<String> {
+    EstimatorKind::ALL
+        .into_iter()
+        .filter(|k| !k.is_quadrature() && estimators.is_none_or(|e| e.contains(k)))
+        .filter_map(|k| {
+            let e = study::work(scene, k, PointSet::Random, 0).err()?;
+            Some(format!("{} ({})", k.name(), output::study_error(&e)))
+        })
+        .collect()
 }
 
-#[derive(Serialize)]
-struct CompareJson<'a> {
-    reference: f64,
-    rows: Vec<RowJson<'a>>,
-}
-
-/// The (estimator, point set) pairs `--estimators` and `--points` keep (all by default).
-fn pairs(
-    args: &Args,
-    scene: &steradian::scene::Scene,
-) -> Result<Vec<(EstimatorKind, Option<PointSet>)>, String> {
+/// The (estimator, point set) pairs `--estimators` and `--points` keep (all by default),
+/// with one note on stderr for each estimator the scene makes inapplicable.
+fn pairs(args: &Args, scene: &Scene) -> Result<Vec<(EstimatorKind, Option<PointSet>)>, String> {
     let estimators = args
         .estimators
         .as_deref()
         .map(study::parse_estimators)
         .transpose()
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| output::study_error(&e))?;
     let points = args
         .points
         .as_deref()
         .map(study::parse_point_sets)
         .transpose()
-        .map_err(|e| e.to_string())?;
+        .map_err(|e| output::study_error(&e))?;
     let pairs = study::select(scene, estimators.as_deref(), points.as_deref());
+    let refused = refusals(scene, estimators.as_deref());
     if pairs.is_empty() {
         let option = if args.points.is_some() {
             "--points"
         } else {
             "--estimators"
         };
+        let why = if refused.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", refused.join("; "))
+        };
         return Err(format!(
-            "{option}: no applicable estimator and point set left by the filters"
+            "{option}: no applicable estimator and point set left by the filters{why}"
         ));
+    }
+    for reason in &refused {
+        output::note(&format!("compare leaves out {reason}"));
     }
     Ok(pairs)
 }
 
+/// Samples the pair evaluates: R runs of N for Monte Carlo, N nodes and the search's
+/// budget for a quadrature rule.
+fn pair_work(kind: EstimatorKind, samples: u64, runs: u32) -> u64 {
+    if kind.is_quadrature() {
+        samples.saturating_add(search_budget(samples, runs))
+    } else {
+        samples.saturating_mul(u64::from(runs))
+    }
+}
+
 /// Runs `steradian compare`.
 pub fn run(args: &Args) -> Result<String, String> {
+    budget::check_counts(args.samples, args.common.runs)?;
     let scene = args.common.prepare()?;
-    let reference = study::reference(&scene).map_err(|e| e.to_string())?;
+    let reference = study::reference(&scene).map_err(|e| output::study_error(&e))?;
     let pairs = pairs(args, &scene)?;
+    let runs = args.common.runs;
+    let work: Vec<u64> = pairs
+        .iter()
+        .map(|(k, _)| pair_work(*k, args.samples, runs))
+        .collect();
+    let total = work.iter().fold(0_u64, |a, &w| a.saturating_add(w));
+    budget::check(
+        &scene,
+        work.iter().map(|&w| w as f64).sum(),
+        &format!(
+            "{} rows of {} samples x {runs} runs",
+            pairs.len(),
+            args.samples
+        ),
+        ", or keep fewer rows with --estimators and --points",
+    )?;
+    let bar = budget::bar(total);
     let rows = study::compare_pairs(
         &scene,
         pairs,
         args.samples,
-        args.common.runs,
+        runs,
         args.common.seed,
-        &mut |_, _, _| {},
+        &mut |done, _, _| bar.inc(work.get(done - 1).copied().unwrap_or(0)),
         None,
     )
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| output::study_error(&e));
+    bar.finish_and_clear();
+    let rows = rows?;
     let t = |x: f64| args.common.time(x);
-    let out: Vec<RowJson> = rows
-        .iter()
-        .map(|r| {
-            let f = &r.figures;
-            RowJson {
-                estimator: r.estimator,
-                points: r.points,
-                mean: f.mean,
-                rmse: f.rmse,
-                variance_per_sample: f.variance_per_sample,
-                ns_per_sample: t(f.ns_per_sample),
-                efficiency: t(f.efficiency),
-                ms_to_rel_1e3: f.ms_to_rel_1e3.map(t),
-            }
-        })
-        .collect();
+    let out: Vec<CompareRecord> = rows.iter().map(|r| CompareRecord::new(r, t)).collect();
     if args.common.json {
-        return json(&CompareJson {
+        let report = CompareReport {
             reference,
             rows: out,
-        });
+        };
+        return rows::to_json(&report)
+            .map(|s| s + "\n")
+            .map_err(|e| e.to_string());
     }
     if args.common.csv {
-        let mut s = String::from(
-            "estimator,points,mean,rmse,variance_per_sample,ns_per_sample,efficiency,ms_to_rel_1e-3\n",
-        );
-        for r in &out {
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{},{},{},{}",
-                r.estimator,
-                r.points,
-                csv_num(Some(r.mean)),
-                csv_num(Some(r.rmse)),
-                csv_num(Some(r.variance_per_sample)),
-                csv_num(Some(r.ns_per_sample)),
-                csv_num(Some(r.efficiency)),
-                csv_num(r.ms_to_rel_1e3),
-            );
-        }
-        return Ok(s);
+        return rows::to_csv(&out, CSV_HEADER).map_err(|e| e.to_string());
     }
     let mut table = Table::new();
     table.row([
@@ -151,7 +159,8 @@ pub fn run(args: &Args) -> Result<String, String> {
             format!("{:.3e}", r.rmse),
             format!("{:.3e}", r.variance_per_sample),
             format!("{:.1}", r.ns_per_sample),
-            format!("{:.3e}", r.efficiency),
+            r.efficiency
+                .map_or_else(|| "-".to_string(), |e| format!("{e:.3e}")),
             r.ms_to_rel_1e3
                 .map_or_else(|| "never".to_string(), |m| format!("{m:.4}")),
         ]);

@@ -1,11 +1,13 @@
 //! `steradian converge`: one estimator's error as N doubles, over independent runs.
 
-use crate::output::{Table, json, num};
-use crate::study_args::{Common, csv_num};
-use serde::Serialize;
-use std::fmt::Write as _;
+use crate::budget;
+use crate::output::{self, Table, num};
+use crate::study_args::Common;
 use steradian::estimate::estimators::EstimatorKind;
+use steradian::estimate::rows::{self, ConvergeReport};
+use steradian::estimate::runs::{MAX_RUNS, MAX_SAMPLES, levels};
 use steradian::estimate::study::{self, Spec};
+use steradian::sampling::points::PointSet;
 
 /// Arguments of `steradian converge`.
 #[derive(Debug, clap::Args)]
@@ -23,29 +25,29 @@ pub struct Args {
     samples: u64,
 }
 
-#[derive(Serialize)]
-struct RowJson {
-    samples: u64,
-    mean: f64,
-    std_error: f64,
-    rmse: f64,
-    rel_rmse: f64,
-    nonfinite: u64,
-    seconds: f64,
-}
+/// The CSV header of `converge --csv` (the fields of [`rows::ConvergeRecord`]).
+const CSV_HEADER: &str = "samples,mean,std_error,rmse,rel_rmse,nonfinite,seconds";
 
-#[derive(Serialize)]
-struct ConvergeJson<'a> {
-    reference: f64,
-    estimator: &'a str,
-    points: &'a str,
-    slope: Option<f64>,
-    rows: Vec<RowJson>,
+/// Samples a convergence study of `kind` with `points` to `samples` evaluates: R runs
+/// at every level.
+fn study_work(kind: EstimatorKind, points: PointSet, samples: u64, runs: u32) -> u64 {
+    let (levels, runs) = if kind.is_quadrature() {
+        (levels(kind.min_samples(), samples), 1)
+    } else {
+        (
+            study::levels_for(points, kind.min_samples(), samples, 2),
+            u64::from(runs),
+        )
+    };
+    levels
+        .iter()
+        .fold(0_u64, |a, &n| a.saturating_add(n))
+        .saturating_mul(runs)
 }
 
 /// Runs `steradian converge`.
 pub fn run(args: &Args) -> Result<String, String> {
-    let kind = EstimatorKind::from_name(&args.estimator).map_err(|e| e.to_string())?;
+    let kind = EstimatorKind::from_name(&args.estimator).map_err(|e| output::study_error(&e))?;
     let points = match (&args.points, kind.is_quadrature()) {
         (Some(_), true) => {
             return Err(format!(
@@ -53,8 +55,8 @@ pub fn run(args: &Args) -> Result<String, String> {
                 kind.name()
             ));
         }
-        (Some(name), false) => study::point_set(name).map_err(|e| e.to_string())?,
-        (None, _) => steradian::sampling::points::PointSet::Random,
+        (Some(name), false) => study::point_set(name).map_err(|e| output::study_error(&e))?,
+        (None, _) => PointSet::Random,
     };
     let scene = args.common.prepare()?;
     let spec = Spec {
@@ -64,46 +66,50 @@ pub fn run(args: &Args) -> Result<String, String> {
         runs: args.common.runs,
         seed: args.common.seed,
     };
-    let c = study::converge(&scene, &spec, &mut |_| {}, None).map_err(|e| e.to_string())?;
-    let rows: Vec<RowJson> = c
-        .rows
-        .iter()
-        .map(|r| RowJson {
-            samples: r.samples,
-            mean: r.mean,
-            std_error: r.std_error,
-            rmse: r.rmse,
-            rel_rmse: r.rel_rmse,
-            nonfinite: r.nonfinite,
-            seconds: args.common.time(r.seconds),
-        })
-        .collect();
+    // The estimate is made for counts the core accepts; it refuses the rest itself.
+    let accepted = (kind.min_samples()..=MAX_SAMPLES).contains(&args.samples)
+        && (1..=MAX_RUNS).contains(&args.common.runs);
+    if accepted {
+        let work = study_work(kind, points, args.samples, args.common.runs);
+        budget::check(
+            &scene,
+            work as f64,
+            &format!(
+                "{} samples x {} runs (all levels)",
+                args.samples, args.common.runs
+            ),
+            "",
+        )?;
+    }
+    let bar = budget::bar(if accepted {
+        study_work(kind, points, args.samples, args.common.runs)
+    } else {
+        0
+    });
+    let per_row = if kind.is_quadrature() {
+        1
+    } else {
+        u64::from(args.common.runs)
+    };
+    let c = study::converge(
+        &scene,
+        &spec,
+        &mut |r| bar.inc(r.samples.saturating_mul(per_row)),
+        None,
+    )
+    .map_err(|e| output::study_error(&e));
+    bar.finish_and_clear();
+    let c = c?;
+    let report = ConvergeReport::new(&c, |s| Some(args.common.time(s)));
     if args.common.json {
-        return json(&ConvergeJson {
-            reference: c.reference,
-            estimator: c.estimator,
-            points: c.points,
-            slope: c.slope,
-            rows,
-        });
+        return rows::to_json(&report)
+            .map(|s| s + "\n")
+            .map_err(|e| e.to_string());
     }
     if args.common.csv {
-        let mut out = String::from("samples,mean,std_error,rmse,rel_rmse,nonfinite,seconds\n");
-        for r in &rows {
-            let _ = writeln!(
-                out,
-                "{},{},{},{},{},{},{}",
-                r.samples,
-                csv_num(Some(r.mean)),
-                csv_num(Some(r.std_error)),
-                csv_num(Some(r.rmse)),
-                csv_num(Some(r.rel_rmse)),
-                r.nonfinite,
-                csv_num(Some(r.seconds)),
-            );
-        }
-        return Ok(out);
+        return rows::to_csv(&report.rows, CSV_HEADER).map_err(|e| e.to_string());
     }
+    let rows = &report.rows;
     let mut t = Table::new();
     t.row([
         "N",
@@ -114,7 +120,7 @@ pub fn run(args: &Args) -> Result<String, String> {
         "nonfinite",
         "seconds",
     ]);
-    for r in &rows {
+    for r in rows {
         t.row([
             r.samples.to_string(),
             num(r.mean),
@@ -122,7 +128,7 @@ pub fn run(args: &Args) -> Result<String, String> {
             num(r.rmse),
             num(r.rel_rmse),
             r.nonfinite.to_string(),
-            format!("{:.6}", r.seconds),
+            format!("{:.6}", r.seconds.unwrap_or(0.0)),
         ]);
     }
     Ok(format!(

@@ -1,4 +1,5 @@
-//! `steradian estimators`: the estimator names with one line each.
+//! `steradian estimators`: the estimator names with one line each on what they do and
+//! their domain (the shapes and skies they accept, what they refuse).
 
 use crate::output::Table;
 use steradian::estimate::estimators::EstimatorKind;
@@ -12,7 +13,10 @@ pub struct Args {}
 pub fn run(_args: &Args) -> Result<String, String> {
     let mut t = Table::new();
     for k in EstimatorKind::ALL {
-        t.row([k.name(), k.description()]);
+        t.row([
+            k.name().to_string(),
+            format!("{}; domain: {}", k.description(), k.domain()),
+        ]);
     }
     Ok(t.render())
 }

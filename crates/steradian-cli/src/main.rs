@@ -7,6 +7,8 @@
 //!                          [--runs R] [--seed S] [--json|--csv]
 //! steradian compare SCENE [--samples N] [--runs R] [--seed S] [--json|--csv]
 //!                        [--estimators A,B,...] [--points P,Q,...]
+//! steradian image SCENE --floor CORNER EDGE1 EDGE2 --size WxH
+//!                      [--estimator NAME --spp N --seed S] --out FILE.exr [--json]
 //! steradian estimators
 //! ```
 //!
@@ -20,10 +22,12 @@
 //! and one match arm.
 #![forbid(unsafe_code)]
 
+mod budget;
 mod compare;
 mod converge;
 mod estimators;
 mod eval;
+mod image;
 mod output;
 mod patch;
 mod study_args;
@@ -50,6 +54,8 @@ enum Command {
     Converge(converge::Args),
     /// Speed against accuracy of every applicable estimator and point set.
     Compare(compare::Args),
+    /// The irradiance over a floor of receivers as an OpenEXR image, exact or by an estimator.
+    Image(image::Args),
     /// The estimators, one line each.
     Estimators(estimators::Args),
 }
@@ -61,6 +67,7 @@ impl Command {
             Self::Patch(args) => patch::run(args),
             Self::Converge(args) => converge::run(args),
             Self::Compare(args) => compare::run(args),
+            Self::Image(args) => image::run(args),
             Self::Estimators(args) => estimators::run(args),
         }
     }

@@ -7,16 +7,23 @@ use std::process::ExitCode;
 /// Exit code of every error (bad input, bad arguments, unreadable files).
 pub const EXIT_ERROR: u8 = 2;
 
-/// Prints `text` on stdout; exit code 0, or 2 when stdout cannot be written.
+/// Exit code when stdout was closed by the reader (`steradian compare … | head -c 10`):
+/// 128 + SIGPIPE, the status a shell reports for `yes | head`.
+pub const EXIT_BROKEN_PIPE: u8 = 141;
+
+/// Prints `text` on stdout; exit code 0, 141 without a message when the reader closed
+/// stdout, or 2 when stdout cannot be written for another reason.
 pub fn succeed(text: &str) -> ExitCode {
     let mut out = std::io::stdout().lock();
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::from(EXIT_BROKEN_PIPE),
         Err(e) => fail(&format!("stdout: {e}")),
     }
 }
 
-/// Prints `steradian: <message>` as one line on stderr; exit code 2.
+/// Prints `steradian: <message>` as one line on stderr (control characters escaped);
+/// exit code 2.
 pub fn fail(message: &str) -> ExitCode {
     let line = one_line(message);
     let line = if line.is_empty() { "error" } else { &line };
@@ -24,9 +31,36 @@ pub fn fail(message: &str) -> ExitCode {
     ExitCode::from(EXIT_ERROR)
 }
 
-/// `text` with every run of whitespace (newlines included) folded into one space.
+/// Prints `steradian: note: <message>` as one line on stderr (control characters
+/// escaped); the run goes on.
+pub fn note(message: &str) {
+    let _ = writeln!(
+        std::io::stderr().lock(),
+        "steradian: note: {}",
+        one_line(message)
+    );
+}
+
+/// `text` with every run of whitespace (newlines included) folded into one space and
+/// every other control character escaped ([`escape`]): safe to print on a terminal.
 pub fn one_line(text: &str) -> String {
-    text.split_whitespace().collect::<Vec<_>>().join(" ")
+    escape(&text.split_whitespace().collect::<Vec<_>>().join(" "))
+}
+
+/// `text` with control characters (C0, DEL, C1) and the bidirectional-override
+/// characters written as `\u{1b}`, so that a scene file's title, keys or strings cannot
+/// move the cursor, recolour or reorder the user's terminal.
+pub fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        let bidi = matches!(c, '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}');
+        if c.is_control() || bidi {
+            out.extend(c.escape_unicode());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// The first paragraph of a rendered clap error, without its `error: ` prefix and folded
@@ -70,13 +104,14 @@ impl Table {
         Self::default()
     }
 
-    /// Appends a row of cells.
+    /// Appends a row of cells (control characters escaped, see [`escape`]).
     pub fn row<I, S>(&mut self, cells: I)
     where
         I: IntoIterator<Item = S>,
         S: Into<String>,
     {
-        self.rows.push(cells.into_iter().map(Into::into).collect());
+        self.rows
+            .push(cells.into_iter().map(|c| escape(&c.into())).collect());
     }
 
     /// The table as text, one line per row, trailing spaces trimmed.
@@ -107,6 +142,27 @@ impl Table {
     }
 }
 
+/// The one-line message of a core error from an estimator study, with the core's field
+/// names for the study's parameters (`samples`, `runs`, `points`, `estimator`,
+/// `estimators`, `seed`) written as this command's options (`--samples`, ...).
+pub fn study_error(e: &steradian::Error) -> String {
+    const OPTIONS: [&str; 6] = [
+        "samples",
+        "runs",
+        "points",
+        "estimator",
+        "estimators",
+        "seed",
+    ];
+    let field = e.field();
+    if OPTIONS.contains(&field) {
+        let text = e.to_string();
+        format!("--{text}")
+    } else {
+        e.to_string()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -125,6 +181,16 @@ mod tests {
             "unrecognized subcommand 'x'",
             "first paragraph only"
         );
+    }
+
+    #[test]
+    fn control_characters_are_escaped() {
+        assert_eq!(
+            one_line("a\u{1b}[31mred\n\tb\u{7f}\u{9b}\u{202e}"),
+            "a\\u{1b}[31mred b\\u{7f}\\u{9b}\\u{202e}",
+            "escapes; whitespace folded"
+        );
+        assert_eq!(escape("Ω/4π é"), "Ω/4π é", "printable text kept");
     }
 
     #[test]

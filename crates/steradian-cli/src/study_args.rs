@@ -28,13 +28,33 @@ pub struct Common {
     pub csv: bool,
 }
 
+/// The most worker threads `--threads` accepts: 4 × the available cores, at most 256.
+/// More threads than that only add start-up time (10 000 threads took 100 s for a 10 ms
+/// study).
+pub fn max_threads() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    cores.saturating_mul(4).min(256)
+}
+
+/// `--threads t` checked against 1..=[`max_threads`].
+pub fn check_threads(t: usize) -> Result<usize, String> {
+    let max = max_threads();
+    if t == 0 {
+        Err("--threads: must be >= 1".into())
+    } else if t > max {
+        Err(format!(
+            "--threads: at most {max} on this machine (4 x its cores, at most 256; got {t})"
+        ))
+    } else {
+        Ok(t)
+    }
+}
+
 impl Common {
     /// Loads the scene and sets up the thread pool.
     pub fn prepare(&self) -> Result<Scene, String> {
         if let Some(t) = self.threads {
-            if t == 0 {
-                return Err("--threads: must be >= 1".into());
-            }
+            let t = check_threads(t)?;
             // The global pool can be built once per process; the CLI runs one study.
             rayon::ThreadPoolBuilder::new()
                 .num_threads(t)
@@ -48,9 +68,4 @@ impl Common {
     pub fn time(&self, x: f64) -> f64 {
         if self.no_timing { 0.0 } else { x }
     }
-}
-
-/// A CSV field for a float: the shortest decimal that reads back; empty for `None`.
-pub fn csv_num(x: Option<f64>) -> String {
-    x.map_or_else(String::new, |v| format!("{v:?}"))
 }
