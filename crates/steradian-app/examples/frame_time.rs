@@ -95,9 +95,9 @@ fn main() {
                 times.push(dt);
             }
         }
-        times.sort_by(f64::total_cmp);
+        let times = steradian_app::lessons::common::sorted(&times);
         let mean = times.iter().sum::<f64>() / times.len() as f64;
-        let q = |p: f64| times[((times.len() - 1) as f64 * p) as usize] * 1e3;
+        let q = |p: f64| steradian_app::lessons::common::percentile(&times, p).unwrap_or(0.0) * 1e3;
         println!(
             "{name:20} layout+tessellate+prepare: mean {:.3} ms, median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
             mean * 1e3,

@@ -25,13 +25,12 @@ struct Measure {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn stats(name: &str, v: &[f64]) -> String {
-    let mut v = v.to_vec();
+    let v = steradian_app::lessons::common::sorted(v);
     if v.is_empty() {
         return format!("{name}: no frames");
     }
-    v.sort_by(f64::total_cmp);
     let mean = v.iter().sum::<f64>() / v.len() as f64;
-    let pick = |q: f64| v[((v.len() - 1) as f64 * q) as usize] * 1e3;
+    let pick = |q: f64| steradian_app::lessons::common::percentile(&v, q).unwrap_or(0.0) * 1e3;
     format!(
         "{name}: n={} mean={:.2} ms median={:.2} ms p95={:.2} ms p99={:.2} ms max={:.2} ms",
         v.len(),

@@ -1,6 +1,7 @@
-//! The app: top bar (menu, language, UI scale, fullscreen), lesson list and steps on the
-//! left, the lesson's readouts and controls on the right, its view in the centre;
-//! lecture-mode keys; persistence; presets; PNG export.
+//! The app: settings, start-up options, the open lesson and its steps, and the frame
+//! (the lesson's tick, then its readouts and controls on the right and its view in the
+//! centre). The panels around the lesson are in `chrome`, the File menu's scenes and
+//! screenshots in `scenes`, the saved state in `persist` (see [`crate::state`]).
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -11,6 +12,17 @@ use serde::{Deserialize, Serialize};
 
 use crate::i18n::Lang;
 use crate::lessons::{self, Cx, Lesson};
+use crate::theme::Theme;
+
+mod chrome;
+mod persist;
+mod present;
+mod scenes;
+
+/// Scroll bars of the side panels: always drawn, so that a lecturer sees there is more
+/// below (a panel cut off at the bottom with no bar hides its controls).
+pub(super) const VISIBLE_BARS: egui::scroll_area::ScrollBarVisibility =
+    egui::scroll_area::ScrollBarVisibility::AlwaysVisible;
 
 /// Storage key of the settings.
 const SETTINGS_KEY: &str = "settings";
@@ -29,6 +41,13 @@ pub struct Settings {
     pub steps: BTreeMap<String, usize>,
     /// Folder for exported screenshots and scenes.
     pub export_dir: String,
+    /// Colour theme (dark by default; never the system's).
+    pub theme: Theme,
+    /// Presentation view (key `P`): the lesson list and the side panel folded away, the
+    /// figure, the step, the formula and the readouts large.
+    pub presentation: bool,
+    /// Width multiplier of figure lines and points, 1 to 4 (the top bar's "Lines").
+    pub line_width: f32,
 }
 
 impl Default for Settings {
@@ -39,12 +58,19 @@ impl Default for Settings {
             lesson: "plane_angle".into(),
             steps: BTreeMap::new(),
             export_dir: ".".into(),
+            theme: Theme::Dark,
+            presentation: false,
+            line_width: 1.5,
         }
     }
 }
 
+/// The UI scales (egui zoom factors) accepted from saved state and `--scale`.
+pub const SCALE_RANGE: std::ops::RangeInclusive<f32> = 0.5..=4.0;
+
 /// Start-up options (the desktop binary's command line).
 #[derive(Debug, Clone, Default)]
+#[allow(clippy::struct_excessive_bools)] // independent command-line switches
 pub struct Options {
     /// Open this lesson (by id).
     pub lesson: Option<String>,
@@ -54,10 +80,22 @@ pub struct Options {
     pub screenshot: Option<PathBuf>,
     /// Frames to run before the screenshot / exit.
     pub exit_after_frames: Option<u64>,
-    /// Ignore the saved state.
+    /// Ignore the saved state: nothing is read and nothing is written.
     pub fresh: bool,
+    /// The desktop's state file ([`crate::state::default_path`] in the binary): read in
+    /// [`SteradianApp::new`] and written by [`eframe::App::save`] instead of eframe's
+    /// storage. `None`: eframe's storage (the browser's `localStorage`, tests).
+    pub state_path: Option<PathBuf>,
+    /// Interface language for this run (`--lang`); the saved language stays on disk
+    /// unless the language is changed in the UI.
+    pub lang: Option<Lang>,
+    /// UI scale for this run (`--scale`, within [`SCALE_RANGE`]); the saved scale stays
+    /// on disk unless the scale is changed in the UI.
+    pub scale: Option<f32>,
     /// Print frame-time statistics at exit.
     pub frame_stats: bool,
+    /// Open in the presentation view (`--presentation`) for this run.
+    pub presentation: bool,
     /// Start the open lesson's run on the first frame ([`Lesson::start_run`]: sampling,
     /// the race, the selected gallery case); `--run`, web `?run`.
     pub run: bool,
@@ -73,6 +111,7 @@ pub struct FrameStats {
 }
 
 /// The steradian app.
+#[allow(clippy::struct_excessive_bools)] // independent per-window flags, none implies another
 pub struct SteradianApp {
     /// Settings (persisted).
     pub settings: Settings,
@@ -94,9 +133,28 @@ pub struct SteradianApp {
     pub stats: FrameStats,
     options: Options,
     frames: u64,
-    shot_done: Arc<Mutex<Option<String>>>,
+    shot_done: Arc<Mutex<Option<Result<String, String>>>>,
     shot_requested: bool,
+    /// The scripted screenshot's outcome once written (or failed).
+    shot_outcome: Option<Result<String, String>>,
+    /// The desktop's state file (with [`Options::state_path`], not `--fresh`).
+    #[cfg(not(target_arch = "wasm32"))]
+    state: Option<crate::state::file::StateFile>,
+    /// The saved language while `--lang` overrides it (written back instead of the override).
+    saved_lang: Option<Lang>,
+    /// The saved scale while `--scale` overrides it.
+    saved_zoom: Option<f32>,
+    /// Saved values read in part or not at all from eframe's storage (the browser's
+    /// `localStorage`), as (key, text): copied to `key.bak` before the first save.
+    damaged_saved: Vec<(String, String)>,
     zoom_applied: bool,
+    /// The theme last applied to the context (applied again when the setting changes).
+    theme_applied: Option<Theme>,
+    /// Presentation view: the side panel unfolded (the strip's button, key `C`).
+    pub show_controls: bool,
+    /// A lesson or step was entered by navigation since the last frame (its run may
+    /// start: [`Lesson::run_from_step`]).
+    entered: bool,
     /// The page's `#lesson-id` as last seen (web build; unused on the desktop).
     seen_hash: Option<String>,
 }
@@ -111,6 +169,7 @@ impl SteradianApp {
         } else {
             false
         };
+        cc.egui_ctx.set_fonts(fonts());
         let mut app = Self {
             settings: Settings::default(),
             lessons: lessons::registry(),
@@ -125,13 +184,20 @@ impl SteradianApp {
             frames: 0,
             shot_done: Arc::new(Mutex::new(None)),
             shot_requested: false,
+            shot_outcome: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            state: None,
+            saved_lang: None,
+            saved_zoom: None,
+            damaged_saved: Vec::new(),
             zoom_applied: false,
+            theme_applied: None,
+            show_controls: false,
+            entered: false,
             seen_hash: None,
         };
-        if !app.options.fresh
-            && let Some(storage) = cc.storage
-        {
-            app.load_from(storage);
+        if !app.options.fresh {
+            app.load_saved(cc.storage);
         }
         if let Some(id) = app.options.lesson.clone() {
             if !app.open(&id) {
@@ -146,32 +212,36 @@ impl SteradianApp {
         } else if app.options.screenshot.is_some() {
             app.set_step(usize::MAX);
         }
+        if let Some(lang) = app.options.lang {
+            app.saved_lang = Some(app.settings.lang);
+            app.settings.lang = lang;
+        }
+        if app.options.presentation {
+            app.settings.presentation = true;
+        }
+        if let Some(scale) = app.options.scale {
+            app.saved_zoom = Some(app.settings.zoom);
+            app.settings.zoom = scale;
+        }
+        // What was read, written back as the app writes it, is the state on disk: only a
+        // change from here on rewrites the file.
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(mut file) = app.state.take() {
+            app.write_state(&mut file);
+            file.mark_baseline();
+            app.state = Some(file);
+        }
         if !gpu {
             app.messages
                 .push("wgpu renderer unavailable: the 3-D view is off".into());
         }
+        // Launching is not navigating: a run starts at launch only with `--run`.
+        app.entered = false;
+        #[cfg(not(target_arch = "wasm32"))]
+        for m in &app.messages {
+            eprintln!("steradian-app: {m}");
+        }
         app
-    }
-
-    /// Restores settings and lesson states; anything unreadable keeps its defaults and
-    /// leaves a message.
-    pub fn load_from(&mut self, storage: &dyn eframe::Storage) {
-        if storage.get_string(SETTINGS_KEY).is_some() {
-            match eframe::get_value::<Settings>(storage, SETTINGS_KEY) {
-                Some(s) => self.settings = s,
-                None => self
-                    .messages
-                    .push("settings: saved state unreadable, defaults used".into()),
-            }
-        }
-        if !(0.5..=4.0).contains(&self.settings.zoom) {
-            self.settings.zoom = 1.0;
-        }
-        for lesson in &mut self.lessons {
-            if let Err(e) = lesson.load(storage) {
-                self.messages.push(e);
-            }
-        }
     }
 
     /// Opens a lesson by id; false when there is none.
@@ -180,6 +250,7 @@ impl SteradianApp {
             Some(i) => {
                 self.current = i;
                 id.clone_into(&mut self.settings.lesson);
+                self.entered = true;
                 true
             }
             None => false,
@@ -194,8 +265,13 @@ impl SteradianApp {
         let hash = hash.unwrap_or_default();
         let hash = hash.trim_start_matches('#').to_string();
         if self.seen_hash.as_deref() != Some(hash.as_str()) {
+            // The page's first hash is where it was launched, not a navigation.
+            let launching = self.seen_hash.is_none();
             if !hash.is_empty() && !self.open(&hash.replace('-', "_")) {
                 self.messages.push(format!("#{hash}: no such lesson"));
+            }
+            if launching {
+                self.entered = false;
             }
             self.seen_hash = Some(hash);
         }
@@ -221,14 +297,16 @@ impl SteradianApp {
 
     /// The open lesson as its concrete type.
     pub fn lesson_as<T: 'static>(&mut self) -> Option<&mut T> {
-        self.lessons[self.current].as_any_mut().downcast_mut::<T>()
+        let any: &mut dyn std::any::Any = self.lessons[self.current].as_mut();
+        any.downcast_mut::<T>()
     }
 
     fn step_count(&self) -> usize {
         self.lesson().steps(self.settings.lang).len().max(1)
     }
 
-    /// The open lesson's current step.
+    /// The open lesson's current step: where the saved session left it, else step 1
+    /// (index 0), so that a lesson opened fresh reveals its pieces one by one.
     #[must_use]
     pub fn step(&self) -> usize {
         let n = self.step_count();
@@ -236,26 +314,35 @@ impl SteradianApp {
             .steps
             .get(self.lesson().id())
             .copied()
-            .unwrap_or(n - 1)
+            .unwrap_or(0)
             .min(n - 1)
     }
 
-    /// Sets the open lesson's step (clamped).
+    /// Sets the open lesson's step (clamped), as a saved session or a test does: the
+    /// step's run is not started ([`Self::go_to_step`] is the user's navigation).
     pub fn set_step(&mut self, step: usize) {
         let n = self.step_count();
         let id = self.lesson().id().to_owned();
         self.settings.steps.insert(id, step.min(n - 1));
     }
 
+    /// Goes to a step of the open lesson as the user does (keys, step buttons): as
+    /// [`Self::set_step`], and a step that shows the lesson's run starts it
+    /// ([`crate::lessons::Lesson::run_from_step`]).
+    pub fn go_to_step(&mut self, step: usize) {
+        self.set_step(step);
+        self.entered = true;
+    }
+
     /// Next step, or the next lesson's first step after the last one (`PageDown`, →).
     pub fn next(&mut self) {
         let s = self.step();
         if s + 1 < self.step_count() {
-            self.set_step(s + 1);
+            self.go_to_step(s + 1);
         } else if self.current + 1 < self.lessons.len() {
             let id = self.lessons[self.current + 1].id();
             self.open(id);
-            self.set_step(0);
+            self.go_to_step(0);
         }
     }
 
@@ -263,328 +350,43 @@ impl SteradianApp {
     pub fn prev(&mut self) {
         let s = self.step();
         if s > 0 {
-            self.set_step(s - 1);
+            self.go_to_step(s - 1);
         } else if self.current > 0 {
             let id = self.lessons[self.current - 1].id();
             self.open(id);
-            self.set_step(usize::MAX);
+            self.go_to_step(usize::MAX);
         }
-    }
-
-    /// Gives a parsed scene to the open lesson, else to the first lesson that uses it
-    /// (which is then opened); whether one did.
-    fn apply_to_lessons(&mut self, scene: &steradian::scene::Scene) -> bool {
-        if self.lesson_mut().apply_scene(scene) {
-            return true;
-        }
-        if let Some(i) = self.lessons.iter_mut().position(|l| l.apply_scene(scene)) {
-            let id = self.lessons[i].id();
-            self.open(id);
-            return true;
-        }
-        false
-    }
-
-    /// Loads a preset scene into the lessons that use it.
-    pub fn load_preset(&mut self, name: &str, text: &str) {
-        match crate::presets::parse(text) {
-            Ok(scene) => {
-                let used = self.apply_to_lessons(&scene);
-                self.messages.push(if used {
-                    format!("{name}: loaded")
-                } else {
-                    format!("{name}: no lesson uses this scene")
-                });
-            }
-            Err(e) => self.messages.push(format!("{name}: {e}")),
-        }
-    }
-
-    /// "Load scene (TOML)": parses `text` with the core and applies it like a preset.
-    /// On a parse error the status line shows the core's one-line message exactly
-    /// (e.g. `emitter[0].radius: must be finite (got NaN)`) and no lesson changes.
-    /// Returns whether a lesson took the scene.
-    pub fn load_scene_text(&mut self, text: &str) -> bool {
-        let lang = self.settings.lang;
-        match crate::presets::parse(text) {
-            Ok(scene) => {
-                let used = self.apply_to_lessons(&scene);
-                self.messages.push(if used {
-                    lang.tr("сцена загружена", "scene loaded").to_owned()
-                } else {
-                    lang.tr(
-                        "сцена прочитана, но ни один урок её не использует",
-                        "scene read, but no lesson uses it",
-                    )
-                    .to_owned()
-                });
-                used
-            }
-            Err(e) => {
-                self.messages.push(e.to_string());
-                false
-            }
-        }
-    }
-
-    /// "Load scene (TOML)" from a file (desktop): reads `path` and loads its text; an
-    /// unreadable file leaves `path: <reason>` in the status line.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn load_scene_file(&mut self, path: &str) -> bool {
-        match std::fs::read_to_string(path) {
-            Ok(text) => self.load_scene_text(&text),
-            Err(e) => {
-                self.messages.push(format!("{path}: {e}"));
-                false
-            }
-        }
-    }
-
-    fn load_scene_menu(&mut self, ui: &mut egui::Ui) {
-        let lang = self.settings.lang;
-        #[cfg(not(target_arch = "wasm32"))]
-        ui.horizontal(|ui| {
-            ui.label(lang.tr("Файл:", "File:"));
-            ui.text_edit_singleline(&mut self.load_path);
-            if ui.button(lang.tr("Открыть", "Open")).clicked() {
-                let path = self.load_path.clone();
-                self.load_scene_file(&path);
-            }
-        });
-        ui.label(lang.tr("или вставьте текст TOML:", "or paste TOML text:"));
-        ui.add(
-            egui::TextEdit::multiline(&mut self.load_text)
-                .code_editor()
-                .desired_rows(8)
-                .desired_width(360.0),
-        );
-        if ui.button(lang.tr("Применить", "Apply")).clicked() {
-            let text = self.load_text.clone();
-            self.load_scene_text(&text);
-        }
-    }
-
-    fn save_scene(&mut self) {
-        let Some(scene) = self.lesson().scene() else {
-            self.messages
-                .push("this lesson has no scene to save".into());
-            return;
-        };
-        match scene.and_then(|s| crate::core_api::scene_to_toml(&s)) {
-            Ok(text) => {
-                #[cfg(not(target_arch = "wasm32"))]
-                {
-                    let path = PathBuf::from(&self.settings.export_dir)
-                        .join(format!("{}.toml", self.lesson().id()));
-                    match std::fs::write(&path, &text) {
-                        Ok(()) => self.messages.push(format!("saved {}", path.display())),
-                        Err(e) => self.messages.push(format!("{}: {e}", path.display())),
-                    }
-                }
-                self.scene_text = Some(text);
-            }
-            Err(e) => self.messages.push(format!("save scene: {e}")),
-        }
-    }
-
-    fn request_screenshot(&mut self, ctx: &egui::Context, path: PathBuf) {
-        let done = Arc::clone(&self.shot_done);
-        let ctx2 = ctx.clone();
-        ctx.request_screenshot(move |image| {
-            let msg = save_png(&image, &path);
-            if let Ok(mut slot) = done.lock() {
-                *slot = Some(msg);
-            }
-            ctx2.request_repaint();
-        });
-    }
-
-    fn export_png(&mut self, ctx: &egui::Context) {
-        let name = format!("steradian-{}-{}.png", self.lesson().id(), self.frames);
-        let path = PathBuf::from(&self.settings.export_dir).join(name);
-        self.request_screenshot(ctx, path);
-    }
-
-    fn keys(&mut self, ctx: &egui::Context) {
-        let typing = ctx.memory(|m| m.focused().is_some());
-        let (next, prev, f11, esc) = ctx.input(|i| {
-            (
-                i.key_pressed(egui::Key::PageDown)
-                    || (!typing && i.key_pressed(egui::Key::ArrowRight)),
-                i.key_pressed(egui::Key::PageUp)
-                    || (!typing && i.key_pressed(egui::Key::ArrowLeft)),
-                i.key_pressed(egui::Key::F11),
-                i.key_pressed(egui::Key::Escape),
-            )
-        });
-        if next {
-            self.next();
-        }
-        if prev {
-            self.prev();
-        }
-        let fullscreen = ctx.input(|i| i.viewport().fullscreen.unwrap_or(false));
-        if f11 {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(!fullscreen));
-        }
-        if esc && fullscreen {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(false));
-        }
-    }
-
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        let lang = self.settings.lang;
-        egui::MenuBar::new().ui(ui, |ui| {
-            ui.menu_button(lang.tr("Файл", "File"), |ui| {
-                ui.menu_button(lang.tr("Пресеты", "Presets"), |ui| {
-                    if crate::presets::PRESETS.is_empty() {
-                        ui.label(lang.tr(
-                            "нет файлов assets/scenes/*.toml",
-                            "no assets/scenes/*.toml files",
-                        ));
-                    }
-                    for (name, text) in crate::presets::PRESETS {
-                        if ui.button(*name).clicked() {
-                            self.load_preset(name, text);
-                        }
-                    }
-                });
-                ui.menu_button(
-                    lang.tr("Загрузить сцену (TOML)", "Load scene (TOML)"),
-                    |ui| {
-                        self.load_scene_menu(ui);
-                    },
-                );
-                if ui
-                    .button(lang.tr("Сохранить сцену (TOML)", "Save scene (TOML)"))
-                    .clicked()
-                {
-                    self.save_scene();
-                }
-                if ui
-                    .button(lang.tr("Снимок окна (PNG)", "Window screenshot (PNG)"))
-                    .clicked()
-                {
-                    self.export_png(ui.ctx());
-                }
-                ui.horizontal(|ui| {
-                    ui.label(lang.tr("Папка:", "Folder:"));
-                    ui.text_edit_singleline(&mut self.settings.export_dir);
-                });
-            });
-            ui.separator();
-            for l in [Lang::Ru, Lang::En] {
-                ui.selectable_value(&mut self.settings.lang, l, l.name());
-            }
-            ui.separator();
-            let mut zoom = ui.ctx().zoom_factor();
-            if ui
-                .add(
-                    egui::Slider::new(&mut zoom, 0.5..=3.0)
-                        .step_by(0.05)
-                        .fixed_decimals(2)
-                        .text(lang.tr("Масштаб", "Scale")),
-                )
-                .changed()
-            {
-                ui.ctx().set_zoom_factor(zoom);
-            }
-            let fullscreen = ui.input(|i| i.viewport().fullscreen.unwrap_or(false));
-            if ui
-                .button(if fullscreen {
-                    lang.tr("Окно (Esc)", "Window (Esc)")
-                } else {
-                    lang.tr("Полный экран (F11)", "Fullscreen (F11)")
-                })
-                .clicked()
-            {
-                ui.ctx()
-                    .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!fullscreen));
-            }
-        });
-    }
-
-    fn lesson_list(&mut self, ui: &mut egui::Ui) {
-        let lang = self.settings.lang;
-        ui.heading(lang.tr("Уроки", "Lessons"));
-        let mut open = None;
-        for (i, l) in self.lessons.iter().enumerate() {
-            if ui
-                .selectable_label(i == self.current, format!("{}. {}", i + 1, l.title(lang)))
-                .clicked()
-            {
-                open = Some(l.id());
-            }
-        }
-        if let Some(id) = open {
-            self.open(id);
-        }
-        ui.separator();
-        ui.label(lang.tr("Шаги (PageDown / PageUp)", "Steps (PageDown / PageUp)"));
-        let step = self.step();
-        let mut set = None;
-        for (k, name) in self.lesson().steps(lang).into_iter().enumerate() {
-            if ui
-                .selectable_label(k == step, format!("{}. {name}", k + 1))
-                .clicked()
-            {
-                set = Some(k);
-            }
-        }
-        if let Some(k) = set {
-            self.set_step(k);
-        }
-    }
-
-    fn status(&mut self, ui: &mut egui::Ui) {
-        if let Some(msg) = self.shot_done.lock().ok().and_then(|mut s| s.take()) {
-            self.messages.push(msg);
-        }
-        ui.horizontal(|ui| {
-            if let Some(m) = self.messages.last() {
-                ui.label(m);
-            }
-            if self.messages.len() > 1 && ui.small_button("×").clicked() {
-                self.messages.clear();
-            }
-        });
     }
 }
 
-#[cfg(not(target_arch = "wasm32"))]
-fn save_png(image: &egui::ColorImage, path: &std::path::Path) -> String {
-    let [w, h] = image.size;
-    let bytes: Vec<u8> = image
-        .pixels
-        .iter()
-        .flat_map(egui::Color32::to_array)
-        .collect();
-    match image::RgbaImage::from_raw(w as u32, h as u32, bytes) {
-        Some(img) => match img.save(path) {
-            Ok(()) => format!("saved {}", path.display()),
-            Err(e) => format!("{}: {e}", path.display()),
-        },
-        None => "screenshot: bad image size".into(),
+/// egui's bundled fonts, with Hack after Ubuntu-Light in the proportional family: Ubuntu
+/// has the superscript digits of the log-axis ticks (10⁻³) but not the superscript minus
+/// (U+207B), which would otherwise be drawn as a missing glyph.
+fn fonts() -> egui::FontDefinitions {
+    let mut fonts = egui::FontDefinitions::default();
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+        let at = family
+            .iter()
+            .position(|f| f == "Ubuntu-Light")
+            .map_or(0, |i| i + 1);
+        family.insert(at, "Hack".to_owned());
     }
-}
-
-#[cfg(target_arch = "wasm32")]
-fn save_png(_image: &egui::ColorImage, path: &std::path::Path) -> String {
-    format!(
-        "{}: saving files is not available in the browser",
-        path.display()
-    )
+    fonts
 }
 
 impl eframe::App for SteradianApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let t0 = web_time::Instant::now();
         let ctx = ui.ctx().clone();
-        if !self.zoom_applied {
+        // The saved (or --scale) zoom takes effect from the next pass on: until then
+        // `ctx.zoom_factor()` still reports the old one.
+        let applying_zoom = !self.zoom_applied;
+        if applying_zoom {
             ctx.set_zoom_factor(self.settings.zoom);
             self.zoom_applied = true;
         }
         self.keys(&ctx);
+        self.poll_results();
         #[cfg(target_arch = "wasm32")]
         {
             if let Some(new) = self.sync_hash(crate::web::location_hash()) {
@@ -603,36 +405,33 @@ impl eframe::App for SteradianApp {
             lang,
             step: self.step(),
             gpu: self.gpu,
+            line: self.settings.line_width.clamp(1.0, 4.0) * self.settings.theme.line_factor(),
         };
+        if std::mem::take(&mut self.entered) {
+            let lesson = self.lessons[self.current].as_mut();
+            if lesson.run_from_step().is_some_and(|s| cx.step >= s) && !lesson.has_run() {
+                lesson.auto_run(&ctx);
+            }
+        }
+        // The open lesson advances its work once, before anything is drawn.
+        self.lessons[self.current].tick(&ctx, cx);
 
-        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
-        egui::Panel::bottom("status").show(ui, |ui| self.status(ui));
-        egui::Panel::left("lessons")
-            .resizable(true)
-            .default_size(220.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.lesson_list(ui));
-            });
-        egui::Panel::right("readouts")
-            .resizable(true)
-            .default_size(330.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    let lesson = self.lessons[self.current].as_mut();
-                    lessons::header(ui, lesson, lang);
-                    lesson.controls(ui, cx);
-                    if let Some(text) = &self.scene_text {
-                        ui.separator();
-                        ui.label(egui::RichText::new(text).monospace().small());
-                    }
-                });
-            });
-        egui::CentralPanel::default().show(ui, |ui| {
-            self.lessons[self.current].view(ui, cx);
-        });
+        if self.theme_applied != Some(self.settings.theme) {
+            self.settings.theme.apply(&ctx);
+            self.theme_applied = Some(self.settings.theme);
+        }
+        crate::format::start_readout_log(&ctx);
+        crate::format::set_language(&ctx, self.settings.lang);
+        lessons::common::clear_legend_log(&ctx);
+        self.panels(ui, cx);
 
-        self.settings.zoom = ctx.zoom_factor();
+        if !applying_zoom {
+            self.settings.zoom = ctx.zoom_factor();
+        }
+        self.track_overrides();
         self.frames += 1;
+        #[cfg(target_arch = "wasm32")]
+        crate::web::record_frame_work(t0.elapsed().as_secs_f64());
         if self.options.frame_stats {
             self.stats.ui_secs.push(t0.elapsed().as_secs_f64());
             if let Some(c) = frame.info().cpu_usage {
@@ -647,29 +446,42 @@ impl eframe::App for SteradianApp {
                     if !self.shot_requested {
                         self.shot_requested = true;
                         self.request_screenshot(&ctx, path);
-                    } else if self.shot_done.lock().ok().is_some_and(|s| s.is_some()) {
-                        // A scripted capture ends here; a window close can stall under
-                        // Xvfb, so the desktop build exits at once (nothing to save with --fresh).
-                        #[cfg(not(target_arch = "wasm32"))]
-                        std::process::exit(0);
-                        #[cfg(target_arch = "wasm32")]
-                        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                    } else if let Some(outcome) = self.shot_outcome.take() {
+                        self.finish_scripted(&ctx, &outcome);
                     }
                 } else {
-                    ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+                    self.finish_scripted(&ctx, &Ok(String::new()));
                 }
             }
         }
     }
 
+    /// Saves the state: nothing with `--fresh`; on the desktop into the state file
+    /// (written only when it changed, atomically; eframe's own `storage` is not used),
+    /// else into eframe's storage.
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, SETTINGS_KEY, &self.settings);
-        for l in &self.lessons {
-            l.save(storage);
+        if self.options.fresh {
+            return;
         }
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(mut file) = self.state.take() {
+            self.write_state(&mut file);
+            eframe::Storage::flush(&mut file);
+            self.state = Some(file);
+            return;
+        }
+        self.keep_damaged_copies(storage);
+        self.write_state(storage);
     }
 
     fn on_exit(&mut self) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Some(file) = &mut self.state {
+            file.finish();
+            for m in file.take_messages() {
+                eprintln!("steradian-app: {m}");
+            }
+        }
         if self.options.frame_stats {
             print_stats(&self.stats);
         }
@@ -682,13 +494,12 @@ pub fn print_stats(stats: &FrameStats) {
         ("ui (layout)", &stats.ui_secs),
         ("eframe cpu_usage", &stats.cpu_secs),
     ] {
-        let mut v: Vec<f64> = v.iter().skip(10).copied().collect();
+        let v = lessons::common::sorted(v.get(10..).unwrap_or_default());
         if v.is_empty() {
             continue;
         }
-        v.sort_by(f64::total_cmp);
         let mean = v.iter().sum::<f64>() / v.len() as f64;
-        let pick = |q: f64| v[((v.len() - 1) as f64 * q) as usize] * 1e3;
+        let pick = |q: f64| lessons::common::percentile(&v, q).unwrap_or(0.0) * 1e3;
         println!(
             "frame {name}: n={} mean={:.3} ms median={:.3} ms p95={:.3} ms max={:.3} ms",
             v.len(),

@@ -3,14 +3,18 @@
 
 use eframe::egui;
 
-/// Formats a value with 6 significant digits (scientific notation outside [1e-3, 1e5)).
+/// Formats a value with 6 significant digits: fixed in [1e-3, 1e5), else scientific
+/// written as mathematics, `6.74000·10⁻⁴`.
 #[must_use]
 pub fn number(v: f64) -> String {
     let a = v.abs();
-    if v == 0.0 || (1e-3..1e5).contains(&a) {
-        format!("{v:.6}")
-    } else {
-        format!("{v:.5e}")
+    if v == 0.0 || (1e-3..1e5).contains(&a) || !v.is_finite() {
+        return format!("{v:.6}");
+    }
+    let s = format!("{v:.5e}");
+    match s.split_once('e').map(|(m, e)| (m, e.parse::<i64>())) {
+        Some((m, Ok(e))) => format!("{m}·10{}", crate::lessons::common::superscript(e)),
+        _ => s,
     }
 }
 
@@ -25,22 +29,194 @@ pub fn readout_text(name: &str, value: &steradian::Result<f64>, unit: &str) -> S
     }
 }
 
-/// Shows one readout line (monospace, red when the core returned an error).
+/// Shows one readout line (monospace, red when the core returned an error), wrapped at
+/// the panel's edge (at spaces: the line never runs past it), with the unit in the
+/// interface language ([`crate::i18n::Lang::unit`]). The line is also logged for the
+/// presentation view's readout strip ([`readout_log`]).
 pub fn readout(ui: &mut egui::Ui, name: &str, value: &steradian::Result<f64>, unit: &str) {
-    let text = egui::RichText::new(readout_text(name, value, unit)).monospace();
-    let text = if value.is_err() {
-        text.color(ui.visuals().error_fg_color)
+    let text = readout_text(name, value, language(ui.ctx()).unit(unit));
+    let error = value.is_err();
+    log_readout(
+        ui.ctx(),
+        ReadoutLine {
+            text: text.clone(),
+            error,
+        },
+    );
+    let t = egui::RichText::new(text).monospace();
+    let t = if error {
+        t.color(ui.visuals().error_fg_color)
     } else {
-        text
+        t
     };
-    ui.label(text);
+    ui.add(egui::Label::new(t).wrap());
 }
 
-/// Shows a formula as text, in a frame.
-pub fn formula(ui: &mut egui::Ui, text: &str) {
-    egui::Frame::group(ui.style()).show(ui, |ui| {
-        ui.label(egui::RichText::new(text).monospace().strong());
+fn lang_id() -> egui::Id {
+    egui::Id::unique("steradian_language")
+}
+
+/// Sets the interface language the readouts write their units in (the app, each frame).
+pub fn set_language(ctx: &egui::Context, lang: crate::i18n::Lang) {
+    ctx.data_mut(|d| d.insert_temp(lang_id(), lang));
+}
+
+/// The interface language [`set_language`] set (Russian before it is set).
+#[must_use]
+pub fn language(ctx: &egui::Context) -> crate::i18n::Lang {
+    ctx.data(|d| d.get_temp(lang_id())).unwrap_or_default()
+}
+
+/// One readout line as a lesson showed it this frame.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ReadoutLine {
+    /// `name = value unit` or `name: error`.
+    pub text: String,
+    /// Whether the core returned an error.
+    pub error: bool,
+}
+
+#[derive(Debug, Clone, Default)]
+struct ReadoutLog(Vec<ReadoutLine>);
+
+fn log_id() -> egui::Id {
+    egui::Id::unique("steradian_readout_log")
+}
+
+/// Starts this frame's readout log (the app calls it before the lesson draws).
+pub fn start_readout_log(ctx: &egui::Context) {
+    ctx.data_mut(|d| d.insert_temp(log_id(), ReadoutLog::default()));
+}
+
+fn log_readout(ctx: &egui::Context, line: ReadoutLine) {
+    ctx.data_mut(|d| {
+        d.get_temp_mut_or_default::<ReadoutLog>(log_id())
+            .0
+            .push(line);
     });
+}
+
+/// The readout lines shown so far this frame, in order.
+#[must_use]
+pub fn readout_log(ctx: &egui::Context) -> Vec<ReadoutLine> {
+    ctx.data(|d| d.get_temp::<ReadoutLog>(log_id()))
+        .map(|l| l.0)
+        .unwrap_or_default()
+}
+
+/// Shows a formula as text, in a frame ([`fitted_formula`] at the normal size).
+pub fn formula(ui: &mut egui::Ui, text: &str) {
+    fitted_formula(ui, text, 1.0);
+}
+
+/// Shows a formula laid out as one unit, `scale` × the monospace size: scaled down to fit
+/// the width (to half the size at most), and past that broken only after a `;` or before
+/// an `=` at the top level of the text — never inside an expression. Written with the
+/// markup of [`formula_job`] (`N^(−1/2)`, `θ_i`).
+pub fn fitted_formula(ui: &mut egui::Ui, text: &str, scale: f32) {
+    egui::Frame::group(ui.style()).show(ui, |ui| {
+        let base = egui::TextStyle::Monospace.resolve(ui.style());
+        let colour = ui.visuals().strong_text_color();
+        let wanted = base.size * scale;
+        let room = ui.available_width().max(1.0);
+        let width = |t: &str, size: f32| {
+            ui.ctx()
+                .fonts_mut(|f| f.layout_job(formula_job(t, size, colour)).size().x)
+        };
+        let full = width(text, wanted);
+        let size = if full <= room {
+            wanted
+        } else {
+            (wanted * room / full).max(0.5 * wanted)
+        };
+        let lines = if width(text, size) <= room {
+            vec![text.to_owned()]
+        } else {
+            formula_lines(text)
+        };
+        for line in lines {
+            ui.add(egui::Label::new(formula_job(&line, size, colour)).extend());
+        }
+    });
+}
+
+/// A formula as a text layout: `^(…)` or `^x` sets what follows as a superscript, `_(…)` or
+/// `_x` as a subscript (a smaller font, raised or lowered); everything else as written,
+/// monospace at `size`.
+#[must_use]
+pub fn formula_job(text: &str, size: f32, colour: egui::Color32) -> egui::text::LayoutJob {
+    let mut job = egui::text::LayoutJob::default();
+    let plain = egui::TextFormat::simple(egui::FontId::monospace(size), colour);
+    let script = |raised: bool| egui::TextFormat {
+        font_id: egui::FontId::monospace(0.7 * size),
+        color: colour,
+        valign: if raised {
+            egui::Align::TOP
+        } else {
+            egui::Align::BOTTOM
+        },
+        ..Default::default()
+    };
+    let chars: Vec<char> = text.chars().collect();
+    let mut run = String::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if (c == '^' || c == '_') && i + 1 < chars.len() && chars[i + 1] != ' ' {
+            if !run.is_empty() {
+                job.append(&std::mem::take(&mut run), 0.0, plain.clone());
+            }
+            let (piece, next) = if chars[i + 1] == '(' {
+                let close = chars[i + 2..]
+                    .iter()
+                    .position(|&x| x == ')')
+                    .map_or(chars.len(), |k| i + 2 + k);
+                (chars[i + 2..close].iter().collect::<String>(), close + 1)
+            } else {
+                (chars[i + 1].to_string(), i + 2)
+            };
+            job.append(&piece, 0.0, script(c == '^'));
+            i = next;
+            continue;
+        }
+        run.push(c);
+        i += 1;
+    }
+    if !run.is_empty() {
+        job.append(&run, 0.0, plain);
+    }
+    job
+}
+
+/// A formula's text split where a line may break: after each `;` and before each ` = `
+/// (keeping the `=` with what follows), outside brackets. Pieces are trimmed.
+#[must_use]
+pub fn formula_lines(text: &str) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut depth = 0i32;
+    let mut cur = String::new();
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            _ => {}
+        }
+        if depth == 0 && c == ' ' && chars.peek() == Some(&'=') && !cur.trim().is_empty() {
+            lines.push(cur.trim().to_owned());
+            cur = String::new();
+            continue;
+        }
+        cur.push(c);
+        if depth == 0 && c == ';' {
+            lines.push(cur.trim().to_owned());
+            cur = String::new();
+        }
+    }
+    if !cur.trim().is_empty() {
+        lines.push(cur.trim().to_owned());
+    }
+    lines
 }
 
 /// One field of a core result, keeping the core's error.
@@ -49,4 +225,56 @@ pub fn formula(ui: &mut egui::Ui, text: &str) {
 /// The core's error, cloned.
 pub fn field<T>(r: &steradian::Result<T>, f: impl Fn(&T) -> f64) -> steradian::Result<f64> {
     r.as_ref().map(f).map_err(Clone::clone)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_fixed_in_the_middle_and_scientific_with_superscripts_outside() {
+        assert_eq!(number(0.724_039_1), "0.724039");
+        assert_eq!(number(6.74e-4), "6.74000·10⁻⁴");
+        assert_eq!(number(-1.5e7), "-1.50000·10⁷");
+        assert_eq!(number(0.0), "0.000000");
+    }
+
+    #[test]
+    fn a_formula_breaks_only_after_semicolons_and_before_equals_signs() {
+        assert_eq!(
+            formula_lines("w = sinθ dφ; h = dθ"),
+            ["w", "= sinθ dφ;", "h", "= dθ"],
+        );
+        assert_eq!(
+            formula_lines("E = ∫ L (n·ω = c) dω"),
+            ["E", "= ∫ L (n·ω = c) dω"],
+            "no break inside brackets"
+        );
+        assert_eq!(formula_lines("θ = s/r"), ["θ", "= s/r"]);
+        assert_eq!(formula_lines("RMSE ∝ N^(−1/2)"), ["RMSE ∝ N^(−1/2)"]);
+    }
+
+    #[test]
+    fn formula_markup_sets_scripts_apart() {
+        let job = formula_job("N^(−1/2) + θ_i", 10.0, egui::Color32::WHITE);
+        let pieces: Vec<&str> = job
+            .sections
+            .iter()
+            .map(|s| &job.text[s.byte_range.start.0..s.byte_range.end.0])
+            .collect();
+        assert_eq!(pieces, ["N", "−1/2", " + θ", "i"]);
+        assert_eq!(
+            job.sections[1].format.valign,
+            egui::Align::TOP,
+            "superscript raised"
+        );
+        assert_eq!(
+            job.sections[3].format.valign,
+            egui::Align::BOTTOM,
+            "subscript lowered"
+        );
+        assert!(job.sections[1].format.font_id.size < 10.0, "smaller");
+        let plain = formula_job("E = π L", 10.0, egui::Color32::WHITE);
+        assert_eq!(plain.sections.len(), 1, "no markup, one section");
+    }
 }

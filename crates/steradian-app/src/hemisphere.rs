@@ -94,7 +94,7 @@ pub fn direction_points(
 ) -> PointSet {
     let pts = dirs
         .iter()
-        .map(|(d, c)| PointInstance::new(center + radius * *d, 3.0, egui::Rgba::from(*c)))
+        .map(|(d, c)| PointInstance::new(center + radius * *d, 5.0, egui::Rgba::from(*c)))
         .collect();
     PointSet {
         id,

@@ -6,12 +6,12 @@
 //! app shows comes from the `steradian` core; the app only places inputs, transforms
 //! views and picks.
 //!
-//! Lecture keys: `PageDown` / → next step or lesson, `PageUp` / ← previous, F11 fullscreen,
-//! Esc leaves fullscreen, Ctrl + / Ctrl − / Ctrl 0 UI scale.
+//! Lecture keys: `PageDown` / → next step or lesson, `PageUp` / ← previous, `P` the
+//! presentation view (`C` unfolds its side panel), `R` resets the open lesson, F11
+//! fullscreen, Esc leaves fullscreen, Ctrl + / Ctrl − / Ctrl 0 UI scale.
 #![forbid(unsafe_code)]
 
 pub mod app;
-pub mod core_api;
 pub mod emitter;
 pub mod format;
 pub mod hemisphere;
@@ -21,6 +21,8 @@ pub mod lessons;
 pub mod presets;
 pub mod probe;
 pub mod sphere;
+pub mod state;
+pub mod theme;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
@@ -29,7 +31,10 @@ pub use app::{Options, SteradianApp};
 /// Application name (window title and storage folder).
 pub const APP_NAME: &str = "steradian";
 
-/// The web entry point: starts the app in the canvas with id `steradian_canvas`.
+/// The web entry point: starts the app in the canvas with id `steradian_canvas`. The
+/// page's `#status` text stays until the app runs; when it cannot start (no canvas, no
+/// WebGPU / WebGL2 context, a failed renderer) the status shows why instead of a blank
+/// page ([`web::show_status`]).
 #[cfg(target_arch = "wasm32")]
 #[wasm_bindgen::prelude::wasm_bindgen(start)]
 pub fn start() {
@@ -42,6 +47,8 @@ pub fn start() {
             .get_element_by_id("steradian_canvas")
             .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
         else {
+            web::show_status(Err("steradian could not start: the page has no canvas \
+                 with id steradian_canvas"));
             return;
         };
         // `?run`: start the open lesson's run at launch, as the desktop's `--run` does.
@@ -50,13 +57,20 @@ pub fn start() {
             ..Options::default()
         };
         let options = eframe::WebOptions::default();
-        let _ = eframe::WebRunner::new()
+        let started = eframe::WebRunner::new()
             .start(
                 canvas,
                 options,
                 Box::new(move |cc| Ok(Box::new(SteradianApp::new(cc, app_options)))),
             )
             .await;
+        match started {
+            Ok(()) => web::show_status(Ok(())),
+            Err(e) => {
+                let why = e.as_string().unwrap_or_else(|| format!("{e:?}"));
+                web::show_status(Err(&format!("steradian could not start: {why}")));
+            }
+        }
     });
 }
 

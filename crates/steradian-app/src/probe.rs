@@ -4,17 +4,16 @@
 //! compares every number with the CLI's output for the same scene, estimator, point set,
 //! sample count, runs and seed.
 
-use std::fmt::Write as _;
-
 use steradian::estimate::estimators::EstimatorKind;
+use steradian::estimate::rows::{self, ConvergeReport};
 use steradian::estimate::study::{self, Spec};
 use steradian::scene::Scene;
 
-/// The study's reference, slope and rows as JSON, with the CLI's key names
-/// (`reference`, `estimator`, `points`, `slope`, `rows[]` of `samples`, `mean`,
-/// `std_error`, `rmse`, `rel_rmse`, `nonfinite`); timing is left out. Numbers are written
-/// as the shortest decimal that reads back to the same f64, so a JSON parser recovers
-/// the exact bits.
+/// The study's reference, levels, slope and rows as JSON, with the CLI's key names
+/// (`reference`, `estimator`, `points`, `levels`, `slope`, `rows[]` of `samples`, `mean`,
+/// `std_error`, `rmse`, `rel_rmse`, `nonfinite`); timing is left out. The same
+/// [`ConvergeReport`] the CLI writes, by serde_json: numbers are the shortest decimal that
+/// reads back to the same f64, so a JSON parser recovers the exact bits.
 ///
 /// # Errors
 /// The core's one-line message for a bad scene text, estimator, point set, sample count
@@ -37,39 +36,7 @@ pub fn converge_json(
         seed,
     };
     let c = study::converge(&scene, &spec, &mut |_| {}, None)?;
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        "{{\"reference\":{},\"estimator\":\"{}\",\"points\":\"{}\",\"slope\":{},\"rows\":[",
-        num(c.reference),
-        c.estimator,
-        c.points,
-        c.slope.map_or_else(|| "null".to_owned(), num)
-    );
-    for (i, r) in c.rows.iter().enumerate() {
-        let _ = write!(
-            s,
-            "{}{{\"samples\":{},\"mean\":{},\"std_error\":{},\"rmse\":{},\"rel_rmse\":{},\"nonfinite\":{}}}",
-            if i == 0 { "" } else { "," },
-            r.samples,
-            num(r.mean),
-            num(r.std_error),
-            num(r.rmse),
-            num(r.rel_rmse),
-            r.nonfinite
-        );
-    }
-    s.push_str("]}");
-    Ok(s)
-}
-
-/// Shortest round-trip decimal of a finite f64 (Rust's `Debug` form, valid JSON), `null` otherwise.
-fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".to_owned()
-    }
+    rows::to_json(&ConvergeReport::new(&c, |_| None))
 }
 
 #[cfg(test)]
@@ -112,6 +79,9 @@ mod tests {
         assert!(!e.to_string().contains('\n'), "one line: {e}");
         let good = Scene::unit_square().to_toml_string();
         let e = converge_json(&good, "nope", "sobol", 64, 2, 7).expect_err("bad estimator");
-        assert!(e.to_string().contains("--estimator"), "{e}");
+        assert!(
+            e.to_string().starts_with("estimator: ") && !e.to_string().contains("--"),
+            "names the core's field, not a command-line option: {e}"
+        );
     }
 }

@@ -60,10 +60,10 @@ fn plane_angle_slider_changes_readout_to_core_value() {
     assert!((r - 2.5).abs() < 1e-12, "the slider set r (got {r})");
     assert_label(
         &h,
-        &readout_text("s/r", &steradian::plane_angle::arc(s, r), "rad"),
+        &readout_text("s/r", &steradian::plane_angle::arc(s, r), "рад"),
     );
     let covered = sub.map(|s| s.covered);
-    assert_label(&h, &readout_text("θ", &covered, "rad"));
+    assert_label(&h, &readout_text("θ", &covered, "рад"));
 }
 
 #[test]
@@ -89,7 +89,7 @@ fn solid_angle_controls_change_readout_to_core_value() {
         (width - 2.0).abs() < 1e-12,
         "the slider set the width (got {width})"
     );
-    assert_label(&h, &readout_text("ω", &omega, "sr"));
+    assert_label(&h, &readout_text("ω", &omega, "ср"));
     let fraction = omega
         .clone()
         .map(steradian::solid_angle::fraction_of_sphere);
@@ -110,9 +110,9 @@ fn small_patch_controls_change_readout_to_core_value() {
         .expect("lesson 3 is SmallPatch")
         .clone();
     assert!((l.tilt_deg - 60.0).abs() < 1e-12, "the slider set θ");
-    let exact = steradian_app::core_api::square_patch(l.side, l.distance, l.tilt_deg.to_radians())
+    let exact = steradian::patch::square_patch(l.side, l.distance, l.tilt_deg.to_radians())
         .map(|p| p.exact);
-    assert_label(&h, &readout_text("ω точно", &exact, "sr"));
+    assert_label(&h, &readout_text("ω точно", &exact, "ср"));
     let rect = steradian::geometry::Rectangle::new(DVec3::ZERO, [DVec3::X, DVec3::Y]);
     assert!(rect.is_ok(), "the core builds rectangles");
 }
@@ -135,9 +135,9 @@ fn footprint_controls_change_readout_to_core_value() {
         steradian::geometry::Disk::new(DVec3::Z, DVec3::Z, l.half_angle_deg.to_radians().tan())
             .expect("a valid aperture");
     let domega = steradian::solid_angle::disk(DVec3::ZERO, &aperture);
-    assert_label(&h, &readout_text("dω", &domega, "sr"));
+    assert_label(&h, &readout_text("dω", &domega, "ср"));
     let area = domega.and_then(|w| {
-        steradian_app::core_api::footprint_area(w, l.distance, l.tilt_deg.to_radians().cos())
+        steradian::patch::footprint_area(w, l.distance, l.tilt_deg.to_radians().cos())
     });
     assert_label(&h, &readout_text("dA", &area, ""));
 }
@@ -156,14 +156,14 @@ fn spherical_patch_controls_change_readout_to_core_value() {
         .expect("lesson 5 is SphericalPatch")
         .clone();
     assert!((l.theta_deg - 80.0).abs() < 1e-12, "the slider set θ");
-    let p = steradian_app::core_api::spherical_patch(
+    let p = steradian::patch::spherical_patch(
         l.theta_deg.to_radians(),
         l.dtheta_deg.to_radians(),
         l.phi_deg.to_radians(),
         l.dphi_deg.to_radians(),
     );
     let exact = p.as_ref().map(|p| p.exact).map_err(Clone::clone);
-    assert_label(&h, &readout_text("площадь точно", &exact, "sr"));
+    assert_label(&h, &readout_text("площадь точно", &exact, "ср"));
 }
 
 #[test]
@@ -193,6 +193,42 @@ fn page_down_moves_to_the_next_lesson_and_page_up_back() {
         "plane_angle",
         "PageUp from step 0 goes back a lesson"
     );
+}
+
+#[test]
+fn a_lesson_opened_from_the_list_starts_at_step_1_and_keeps_its_step_after() {
+    let Some(mut h) = gpu::app_with(
+        "opened_from_the_list",
+        Options {
+            fresh: true,
+            ..Options::default()
+        },
+    ) else {
+        return;
+    };
+    assert_eq!(h.state().step(), 0, "the first lesson opened fresh: step 1");
+    let title = format!("6. {}", h.state().lessons[5].title(Lang::Ru));
+    h.get_by_label(&title).click();
+    h.run();
+    assert_eq!(
+        h.state().lesson().id(),
+        "irradiance",
+        "the list opens lesson 6"
+    );
+    assert_eq!(
+        h.state().step(),
+        0,
+        "a lesson opened from the list starts at step 1"
+    );
+    h.key_press(egui::Key::PageDown);
+    h.run();
+    assert_eq!(h.state().step(), 1, "PageDown reveals step 2");
+    let first = format!("1. {}", h.state().lessons[0].title(Lang::Ru));
+    h.get_by_label(&first).click();
+    h.run();
+    h.get_by_label(&title).click();
+    h.run();
+    assert_eq!(h.state().step(), 1, "back to lesson 6: where it was left");
 }
 
 #[test]

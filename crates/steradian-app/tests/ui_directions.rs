@@ -18,6 +18,7 @@ use steradian::estimate::trace::{RunningEstimate, Tracer};
 use steradian::sampling::points::PointSet;
 use steradian_app::format::readout_text;
 use steradian_app::lessons;
+use steradian_app::lessons::sampling::Sampled as _;
 use steradian_app::{Options, SteradianApp};
 
 fn harness(
@@ -77,6 +78,19 @@ fn irradiance<'a>(h: &'a mut Harness<'_, SteradianApp>) -> &'a mut lessons::Irra
         .expect("the irradiance lesson is open")
 }
 
+/// The standard error readout `name` after `k` samples: the core's value when k > 1;
+/// one sample has none, and no such line is shown.
+fn assert_std_error(h: &Harness<'_, SteradianApp>, name: &str, k: u64, std_error: f64) {
+    if k > 1 {
+        assert_label(h, &readout_text(name, &ok(std_error), "Вт/м²"));
+    } else {
+        assert!(
+            h.query_all_by_label_contains(name).next().is_none(),
+            "{name} shown after one sample"
+        );
+    }
+}
+
 fn assert_irradiance_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
     let settings = irradiance(h).settings.clone();
     let tracer = Tracer::new(
@@ -94,9 +108,9 @@ fn assert_irradiance_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
         .and_then(|s| s.evaluate())
         .map(|e| e.irradiance);
     assert_label(h, &format!("N = {k} / {}", settings.samples));
-    assert_label(h, &readout_text("оценка E", &ok(est.mean()), "W/m²"));
-    assert_label(h, &readout_text("ст. ошибка", &ok(est.std_error()), "W/m²"));
-    assert_label(h, &readout_text("точное E", &exact, "W/m²"));
+    assert_label(h, &readout_text("оценка E", &ok(est.mean()), "Вт/м²"));
+    assert_std_error(h, "ст. ошибка", k, est.std_error());
+    assert_label(h, &readout_text("точное E", &exact, "Вт/м²"));
     let e = exact.expect("exact E");
     assert_label(
         h,
@@ -144,13 +158,13 @@ fn irradiance_readouts_are_the_core_values_for_the_same_seed_and_n() {
     .expect("job");
     job.step(u64::MAX).expect("runs");
     let row = job.rows().last().copied().expect("a row");
-    assert_label(&h, &readout_text("оценка E", &ok(row.mean), "W/m²"));
-    assert_label(&h, &readout_text("ст. ошибка", &ok(row.std_error), "W/m²"));
+    assert_label(&h, &readout_text("оценка E", &ok(row.mean), "Вт/м²"));
+    assert_label(&h, &readout_text("ст. ошибка", &ok(row.std_error), "Вт/м²"));
     let exact = settings
         .scene()
         .and_then(|s| s.evaluate())
         .map(|e| e.irradiance);
-    assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
+    assert_label(&h, &readout_text("точное E", &exact, "Вт/м²"));
     assert!(
         (row.mean - exact.expect("E")).abs() < 5.0 * row.std_error + 1e-12,
         "the estimate is within 5 std. errors of E"
@@ -192,7 +206,7 @@ fn irradiance_tilt_slider_changes_the_readouts_to_the_core_values() {
     .expect("emitter");
     let scene = steradian::scene::Scene::new(receiver, Some(sky), vec![light]).expect("scene");
     let exact = scene.evaluate().map(|e| e.irradiance);
-    assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
+    assert_label(&h, &readout_text("точное E", &exact, "Вт/м²"));
 }
 
 #[test]
@@ -221,7 +235,7 @@ fn running_takes_a_fixed_number_of_samples_per_frame_and_pauses() {
         Some(paused),
         "no samples while paused"
     );
-    assert!(!irradiance(&mut h).running, "paused");
+    assert!(!irradiance(&mut h).is_running(), "paused");
     h.run();
     assert_irradiance_readouts(&mut h, paused);
     h.get_by_label("сброс").click();
@@ -243,7 +257,7 @@ fn assert_rectangle_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
     let s = rectangle(h).settings.clone();
     let scene = s.scene().expect("scene");
     let exact = scene.evaluate().map(|e| e.irradiance);
-    assert_label(h, &readout_text("точное E", &exact, "W/m²"));
+    assert_label(h, &readout_text("точное E", &exact, "Вт/м²"));
     let e = exact.expect("E");
     for kind in s.kinds() {
         let t = Tracer::new(&scene, kind, s.point_set(), s.seed, 0, s.samples).expect("tracer");
@@ -252,12 +266,9 @@ fn assert_rectangle_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
         assert_label(h, &format!("{name}: N = {k}"));
         assert_label(
             h,
-            &readout_text(&format!("{name}: E ≈"), &ok(est.mean()), "W/m²"),
+            &readout_text(&format!("{name}: оценка E"), &ok(est.mean()), "Вт/м²"),
         );
-        assert_label(
-            h,
-            &readout_text(&format!("{name}: ст. ошибка"), &ok(est.std_error()), "W/m²"),
-        );
+        assert_std_error(h, &format!("{name}: ст. ошибка"), k, est.std_error());
         assert_label(
             h,
             &readout_text(
@@ -355,7 +366,7 @@ fn rectangle_light_sliders_change_the_readouts_to_the_core_values() {
     )
     .expect("scene");
     let exact = scene.evaluate().map(|e| e.irradiance);
-    assert_label(&h, &readout_text("точное E", &exact, "W/m²"));
+    assert_label(&h, &readout_text("точное E", &exact, "Вт/м²"));
 }
 
 #[test]
@@ -394,14 +405,14 @@ fn run_option_starts_sampling_in_the_open_lesson_and_only_with_it() {
         let (running, count, per_frame) = if lesson == "irradiance" {
             let l = irradiance(&mut h);
             (
-                l.running,
+                l.is_running(),
                 l.estimate().map_or(0, |e| e.count()),
                 u64::from(l.settings.per_frame),
             )
         } else {
             let l = rectangle(&mut h);
             (
-                l.running,
+                l.is_running(),
                 l.estimate(0).map_or(0, |e| e.count()),
                 u64::from(l.settings.per_frame),
             )

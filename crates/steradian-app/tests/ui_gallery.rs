@@ -8,10 +8,11 @@ use common as gpu;
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use steradian::estimate::gallery::{self, Case, CaseJob};
+use steradian::estimate::quadrature;
 use steradian_app::SteradianApp;
 use steradian_app::format::readout_text;
 use steradian_app::i18n::Lang;
+use steradian_app::lessons::failures::{Case, CaseJob};
 use steradian_app::lessons::{self, failures};
 
 fn harness(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
@@ -20,21 +21,21 @@ fn harness(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
 
 use gpu::assert_label;
 
-fn grid_values(n_theta: usize, n_phi: usize, l0: f64) -> gallery::ThetaPhiGrid {
-    gallery::theta_phi_cells(n_theta, n_phi, l0, true).expect("valid grid")
+fn grid_values(n_theta: usize, n_phi: usize, l0: f64) -> quadrature::ThetaPhiGrid {
+    quadrature::theta_phi_cells(n_theta, n_phi, l0, true).expect("valid grid")
 }
 
 fn assert_theta_phi_readouts(h: &Harness<'_, SteradianApp>, n_theta: usize, n_phi: usize, l0: f64) {
     let g = grid_values(n_theta, n_phi, l0);
-    assert_label(h, &readout_text("Σ ячеек", &Ok(g.sum), "W/m²"));
-    assert_label(h, &readout_text("π L0", &Ok(g.exact), "W/m²"));
-    assert_label(h, &readout_text("ошибка", &Ok(g.error), "W/m²"));
+    assert_label(h, &readout_text("Σ ячеек", &Ok(g.sum), "Вт/м²"));
+    assert_label(h, &readout_text("π L0", &Ok(g.exact), "Вт/м²"));
+    assert_label(h, &readout_text("ошибка", &Ok(g.error), "Вт/м²"));
     assert_label(
         h,
         &readout_text(
-            "закрытая форма πL0·Δθ/sinΔθ",
-            &gallery::theta_phi_midpoint_closed_form(n_theta, l0),
-            "W/m²",
+            "аналитически πL₀·Δθ/sinΔθ",
+            &quadrature::theta_phi_midpoint_closed_form(n_theta, l0),
+            "Вт/м²",
         ),
     );
 }
@@ -79,14 +80,14 @@ fn theta_phi_readouts_follow_the_sliders_and_equal_the_core() {
     // The last step shows the sum without sinθ and its limit 2π L0.
     h.state_mut().set_step(3);
     h.run();
-    let naive = gallery::theta_phi_cells(10, np, 2.5, false).expect("valid grid");
-    assert_label(&h, &readout_text("Σ без sinθ", &Ok(naive.sum), "W/m²"));
+    let naive = quadrature::theta_phi_cells(10, np, 2.5, false).expect("valid grid");
+    assert_label(&h, &readout_text("Σ без sinθ", &Ok(naive.sum), "Вт/м²"));
     assert_label(
         &h,
         &readout_text(
             "предел без sinθ 2π L0",
-            &Ok(gallery::theta_phi_naive_limit(2.5)),
-            "W/m²",
+            &Ok(quadrature::theta_phi_naive_limit(2.5)),
+            "Вт/м²",
         ),
     );
     let shown = h
@@ -158,7 +159,7 @@ fn every_gallery_entry_shows_finite_curves_equal_to_the_core() {
             case.name()
         );
         if let Some(omega) = direct.solid_angle() {
-            assert_label(&h, &readout_text("Ω источника", &Ok(omega), "sr"));
+            assert_label(&h, &readout_text("Ω источника", &Ok(omega), "ср"));
         }
         if case == Case::TinyFarLight {
             let p = direct.hemisphere_hit_probability().expect("a light");
@@ -167,15 +168,15 @@ fn every_gallery_entry_shows_finite_curves_equal_to_the_core() {
         for s in &shown {
             assert!(
                 s.points.len() >= 5,
-                "{}: {} has points",
+                "{}: {:?} has points",
                 case.name(),
-                s.label
+                s.id
             );
             assert!(
                 s.points.iter().flatten().all(|v| v.is_finite()),
-                "{}: {} is finite",
+                "{}: {:?} is finite",
                 case.name(),
-                s.label
+                s.id
             );
             let [x, y] = *s.points.last().expect("a point");
             if let Some(r) = (direct.reference() != 0.0).then(|| direct.reference()) {

@@ -10,6 +10,7 @@ use common as gpu;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+use steradian::estimate::figures;
 use steradian::estimate::runs::Row;
 use steradian::estimate::study::{self, Spec};
 use steradian_app::SteradianApp;
@@ -90,13 +91,19 @@ fn a_small_race_shows_the_cores_numbers_for_the_same_seed() {
         );
         assert_eq!(s.slope, job.slope(), "{}: the core's slope", s.label());
         let last = job.rows().last().unwrap();
-        let f = study::figures(spec.estimator, job.rows(), reference, spec.runs).unwrap();
-        for (what, v) in [
+        let points = (!spec.estimator.is_quadrature()).then_some(spec.points);
+        let (f, basis) =
+            figures::figures_of(spec.estimator, points, job.rows(), reference, spec.runs).unwrap();
+        let mut shown = vec![
             ("mean", last.mean),
             ("std. error", last.std_error),
             ("rmse", last.rmse),
-            ("variance", f.variance_per_sample),
-        ] {
+        ];
+        // A zero-variance study shows "exact" instead of a variance.
+        if basis != figures::ErrorBasis::Exact {
+            shown.push(("variance", f.variance_per_sample));
+        }
+        for (what, v) in shown {
             assert!(
                 h.query_all_by_label(&number(v)).next().is_some(),
                 "{}: {what} {} shown in the table",

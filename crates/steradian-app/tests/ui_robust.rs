@@ -100,7 +100,7 @@ fn good_scene_is_applied_like_a_preset() {
     // The readout is the core's solid angle of the loaded disk.
     let omega = steradian::solid_angle::of_shape(DVec3::ZERO, scene.emitters()[0].shape());
     assert!(
-        h.query_all_by_label(&readout_text("ω", &omega, "sr"))
+        h.query_all_by_label(&readout_text("ω", &omega, "ср"))
             .next()
             .is_some(),
         "ω readout of the loaded scene"

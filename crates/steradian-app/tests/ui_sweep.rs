@@ -136,18 +136,30 @@ use common::MemStorage;
 #[test]
 fn empty_and_older_saved_state_load_as_defaults_with_a_message() {
     let defaults = steradian_app::app::Settings::default();
+    // Readable fields are kept (read field by field), the rest keep their defaults.
+    let english_at = |zoom: f32| steradian_app::app::Settings {
+        lang: steradian_app::i18n::Lang::En,
+        zoom,
+        ..defaults.clone()
+    };
     let cases = [
-        ("empty", String::new()),
-        ("only spaces", "   \n".to_owned()),
+        ("empty", String::new(), defaults.clone()),
+        ("only spaces", "   \n".to_owned(), defaults.clone()),
         // An older layout: the open lesson as an index, the steps as a list.
         (
             "older version",
             "(lang: En, zoom: 1.5, lesson: 3, steps: [1, 2])".to_owned(),
+            english_at(1.5),
         ),
-        ("truncated", "(lang: En, zoom: 1.".to_owned()),
-        ("wrong type", "[1, 2, 3]".to_owned()),
+        // Cut inside the scale: the language before it is kept.
+        (
+            "truncated",
+            "(lang: En, zoom: 1.".to_owned(),
+            english_at(1.0),
+        ),
+        ("wrong type", "[1, 2, 3]".to_owned(), defaults.clone()),
     ];
-    for (what, text) in cases {
+    for (what, text, expected) in cases {
         let mut h = Harness::builder().build_eframe(|cc| SteradianApp::new(cc, Options::default()));
         let mut storage = MemStorage::default();
         storage.0.insert("settings".to_owned(), text.clone());
@@ -158,12 +170,12 @@ fn empty_and_older_saved_state_load_as_defaults_with_a_message() {
         h.state_mut().load_from(&storage);
         assert_eq!(
             h.state().settings,
-            defaults,
-            "{what}: settings are the defaults"
+            expected,
+            "{what}: settings are the readable fields over the defaults"
         );
         let msgs = h.state().messages.join("\n");
         assert!(
-            msgs.contains("settings: saved state unreadable"),
+            msgs.contains("settings: saved state"),
             "{what}: a message names the settings: {msgs}"
         );
         h.run_steps(2);

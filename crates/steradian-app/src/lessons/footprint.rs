@@ -2,19 +2,16 @@
 //! from P meets a plane at distance r whose normal makes the angle θ with the cone's axis;
 //! its footprint has the area dA = r² dω / cosθ.
 
-use std::any::Any;
-
 use eframe::egui::{self, Color32};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use steradian::geometry::Disk;
 use steradian::solid_angle;
 
-use super::{Cx, Lesson};
-use crate::core_api;
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::emitter::{EmitterParams, Kind};
 use crate::format::readout;
-use crate::i18n::Lang;
+use crate::i18n::Tr;
 use crate::sphere::{self, Camera, Fill, SphereScene};
 
 /// The footprint lesson's state.
@@ -61,7 +58,7 @@ impl Footprint {
     /// # Errors
     /// The core's error.
     pub fn area(&self) -> steradian::Result<f64> {
-        core_api::footprint_area(
+        steradian::patch::footprint_area(
             self.domega()?,
             self.distance,
             self.tilt_deg.to_radians().cos(),
@@ -80,41 +77,36 @@ impl Footprint {
     }
 }
 
-impl Lesson for Footprint {
-    fn id(&self) -> &'static str {
-        "footprint"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr("Площадка, вырезаемая dω", "Area cut by dω")
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Рис. 4. Площадка dA, вырезаемая телесным углом dω",
-            "Fig. 4. Area dA cut by a solid angle dω",
-        )
-    }
-    fn formula(&self) -> &'static str {
-        "dA = r² dω / cosθ"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Узкий конус направлений dω из точки P пересекает плоскость на расстоянии r, \
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "footprint",
+    title: Tr::new("Площадка, вырезаемая dω", "Area cut by dω"),
+    figure: Tr::new(
+        "Рис. 4. Площадка dA, вырезаемая телесным углом dω",
+        "Fig. 4. Area dA cut by a solid angle dω",
+    ),
+    formula: "dA = r² dω / cosθ",
+    text: Tr::new(
+        "Узкий конус направлений dω из точки P пересекает плоскость на расстоянии r, \
              нормаль которой повёрнута на угол θ от оси конуса. Площадь следа dA = r² dω / cosθ: \
              растёт с r² и с наклоном.",
-            "A narrow cone of directions dω from P meets a plane at distance r whose normal is \
+        "A narrow cone of directions dω from P meets a plane at distance r whose normal is \
              tilted by θ from the cone's axis. The footprint's area dA = r² dω / cosθ grows \
              with r² and with the tilt.",
-        )
-    }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr("Конус dω из P", "Cone dω from P"),
-            lang.tr(
-                "Наклонная плоскость на расстоянии r",
-                "Tilted plane at distance r",
-            ),
-            lang.tr("След dA на плоскости", "Footprint dA on the plane"),
-        ]
+    ),
+    steps: &[
+        Tr::new("Конус dω из P", "Cone dω from P"),
+        Tr::new(
+            "Наклонная плоскость на расстоянии r",
+            "Tilted plane at distance r",
+        ),
+        Tr::new("След dA на плоскости", "Footprint dA on the plane"),
+    ],
+};
+
+impl Lesson for Footprint {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -181,16 +173,10 @@ impl Lesson for Footprint {
         ui.add(egui::Slider::new(&mut self.tilt_deg, 0.0..=80.0).text("θ, °"));
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
-            *self = s;
-        }
-        Ok(())
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(self)
     }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), self);
-    }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(self)
     }
 }

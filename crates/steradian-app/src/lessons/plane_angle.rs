@@ -1,16 +1,14 @@
 //! Lesson 1 — plane angle (lecture Fig. 1): θ = s / r, and the angle a curve C subtends
 //! at P as the length of its radial projection onto the unit circle.
 
-use std::any::Any;
-
 use eframe::egui::{self, Color32, Pos2, Stroke};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use steradian::plane_angle;
 
-use super::{Cx, Lesson};
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::format::readout;
-use crate::i18n::Lang;
+use crate::i18n::Tr;
 
 /// The plane-angle lesson's state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -80,39 +78,34 @@ impl View2 {
     }
 }
 
-impl Lesson for PlaneAngle {
-    fn id(&self) -> &'static str {
-        "plane_angle"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr("Плоский угол", "Plane angle")
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr("Рис. 1. Плоский угол", "Fig. 1. Plane angle")
-    }
-    fn formula(&self) -> &'static str {
-        "θ = s / r  [rad];   θ = ∫_C |dφ|"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Угол, под которым кривая C видна из точки P, равен длине её радиальной проекции \
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "plane_angle",
+    title: Tr::new("Плоский угол", "Plane angle"),
+    figure: Tr::new("Рис. 1. Плоский угол", "Fig. 1. Plane angle"),
+    formula: "θ = s / r;   θ = |C′|,  C′ = { x/|x| : x ∈ C }",
+    text: Tr::new(
+        "Угол, под которым кривая C видна из точки P, равен длине её радиальной проекции \
              на единичную окружность с центром в P. Для дуги радиуса r длины s: θ = s/r. \
              Перетаскивайте точки кривой и точку P.",
-            "The angle a curve C subtends at P is the length of its radial projection onto \
+        "The angle a curve C subtends at P is the length of its radial projection onto \
              the unit circle centred at P. For an arc of radius r and length s: θ = s/r. \
              Drag the curve's points and P.",
-        )
-    }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr("Точка P и кривая C", "Point P and curve C"),
-            lang.tr("Лучи из P к концам C", "Rays from P to the ends of C"),
-            lang.tr(
-                "Проекция на единичную окружность",
-                "Projection onto the unit circle",
-            ),
-            lang.tr("Дуга радиуса r: θ = s/r", "Arc of radius r: θ = s/r"),
-        ]
+    ),
+    steps: &[
+        Tr::new("Точка P и кривая C", "Point P and curve C"),
+        Tr::new("Лучи из P к концам C", "Rays from P to the ends of C"),
+        Tr::new(
+            "Проекция на единичную окружность",
+            "Projection onto the unit circle",
+        ),
+        Tr::new("Дуга радиуса r: θ = s/r", "Arc of radius r: θ = s/r"),
+    ],
+};
+
+impl Lesson for PlaneAngle {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
 
     #[allow(clippy::too_many_lines)] // one drawing routine, step by step
@@ -124,7 +117,10 @@ impl Lesson for PlaneAngle {
         };
         let painter = ui.painter_at(rect);
         let fg = ui.visuals().text_color();
-        let weak = ui.visuals().weak_text_color();
+        // The circle and the rays are the figure, not decoration: the text colour at 70 %
+        // (about 8:1 on the dark panel, where egui's weak grey gave 2.5:1).
+        let weak = fg.gamma_multiply(0.7);
+        let w = cx.line;
         let accent = Color32::from_rgb(255, 140, 30);
         let curve_col = Color32::from_rgb(90, 170, 255);
 
@@ -154,7 +150,7 @@ impl Lesson for PlaneAngle {
         // Unit circle around P.
         painter.add(egui::Shape::line(
             view.arc(self.p, 1.0, 0.0, std::f64::consts::TAU),
-            Stroke::new(1.5, weak),
+            Stroke::new(2.0 * w, weak),
         ));
         if cx.step >= 1 {
             for q in [self.curve.first(), self.curve.last()]
@@ -163,7 +159,7 @@ impl Lesson for PlaneAngle {
             {
                 painter.line_segment(
                     [view.to_screen(self.p), view.to_screen(*q)],
-                    Stroke::new(1.0, weak),
+                    Stroke::new(1.5 * w, weak),
                 );
             }
         }
@@ -174,7 +170,7 @@ impl Lesson for PlaneAngle {
                 for (start, len) in &s.arcs {
                     painter.add(egui::Shape::line(
                         view.arc(self.p, 1.0, *start, *len),
-                        Stroke::new(5.0, accent),
+                        Stroke::new(5.0 * w, accent),
                     ));
                 }
             }
@@ -186,7 +182,7 @@ impl Lesson for PlaneAngle {
                 let arc_col = Color32::from_rgb(120, 220, 120);
                 painter.add(egui::Shape::line(
                     view.arc(self.p, self.r, 0.0, theta),
-                    Stroke::new(3.0, arc_col),
+                    Stroke::new(3.0 * w, arc_col),
                 ));
                 let end = [
                     self.p[0] + self.r * theta.cos(),
@@ -197,11 +193,11 @@ impl Lesson for PlaneAngle {
                         view.to_screen(self.p),
                         view.to_screen([self.p[0] + self.r, self.p[1]]),
                     ],
-                    Stroke::new(1.0, arc_col),
+                    Stroke::new(1.5 * w, arc_col),
                 );
                 painter.line_segment(
                     [view.to_screen(self.p), view.to_screen(end)],
-                    Stroke::new(1.0, arc_col),
+                    Stroke::new(1.5 * w, arc_col),
                 );
                 painter.text(
                     view.to_screen(end),
@@ -214,7 +210,10 @@ impl Lesson for PlaneAngle {
         }
         // The curve and the handles.
         let pts: Vec<Pos2> = self.curve.iter().map(|q| view.to_screen(*q)).collect();
-        painter.add(egui::Shape::line(pts.clone(), Stroke::new(3.0, curve_col)));
+        painter.add(egui::Shape::line(
+            pts.clone(),
+            Stroke::new(3.0 * w, curve_col),
+        ));
         for q in &pts {
             painter.circle_filled(*q, 6.0, curve_col);
         }
@@ -292,19 +291,17 @@ impl Lesson for PlaneAngle {
         });
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
-            if s.curve.len() < 2 {
-                return Err("lesson/plane_angle: curve needs 2 points, defaults used".into());
-            }
-            *self = s;
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(self)
+    }
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(self)
+    }
+    fn loaded(&mut self) -> Result<(), String> {
+        if self.curve.len() < 2 {
+            *self = Self::default();
+            return Err("lesson/plane_angle: curve needs 2 points, defaults used".into());
         }
         Ok(())
-    }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), self);
-    }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
     }
 }

@@ -1,19 +1,17 @@
 //! Lesson 3 — small patch (lecture Fig. 3): dω ≈ dA cosθ / r² for a square dA at distance
 //! r tilted by θ, against the exact solid angle; the relative error follows (s/r)².
 
-use std::any::Any;
-
 use eframe::egui::{self, Color32};
-use egui_plot::{GridMark, Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, Plot, PlotPoints, Points};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use steradian::solid_angle;
 
-use super::{Cx, Lesson};
-use crate::core_api;
+use super::common::pow10_label;
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::emitter::{EmitterParams, Kind};
 use crate::format::{field, readout};
-use crate::i18n::Lang;
+use crate::i18n::Tr;
 use crate::sphere::{self, Camera, Fill, SphereScene};
 
 /// The small-patch lesson's state.
@@ -57,8 +55,8 @@ impl SmallPatch {
     ///
     /// # Errors
     /// The core's error.
-    pub fn patch(&self) -> steradian::Result<core_api::SmallPatch> {
-        core_api::square_patch(self.side, self.distance, self.tilt_deg.to_radians())
+    pub fn patch(&self) -> steradian::Result<steradian::patch::SmallPatch> {
+        steradian::patch::square_patch(self.side, self.distance, self.tilt_deg.to_radians())
     }
 
     /// Exact ω of the square drawn, by the core's rectangle solid angle.
@@ -75,7 +73,7 @@ impl SmallPatch {
             .filter_map(|k| {
                 let x = -2.0 + 2.3 * f64::from(k) / 60.0;
                 let s_over_r = 10f64.powf(x);
-                let p = core_api::square_patch(
+                let p = steradian::patch::square_patch(
                     s_over_r * self.distance,
                     self.distance,
                     self.tilt_deg.to_radians(),
@@ -87,48 +85,34 @@ impl SmallPatch {
     }
 }
 
-fn pow10_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
-    let e = mark.value.round();
-    if (mark.value - e).abs() < 1e-9 {
-        format!("10^{e:.0}")
-    } else {
-        String::new()
-    }
-}
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "small_patch",
+    title: Tr::new("Малая площадка", "Small patch"),
+    figure: Tr::new(
+        "Рис. 3. Телесный угол малой площадки",
+        "Fig. 3. Solid angle of a small patch",
+    ),
+    formula: "dω ≈ dA cosθ / r²",
+    text: Tr::new(
+        "Квадрат площади dA = s² на расстоянии r, повёрнутый на угол θ. Приближение \
+             dA cosθ/r² тем точнее, чем меньше s/r: относительная ошибка убывает как (s/r)².",
+        "A square of area dA = s² at distance r, tilted by θ. The approximation \
+             dA cosθ/r² improves as s/r shrinks: the relative error falls as (s/r)².",
+    ),
+    steps: &[
+        Tr::new("Площадка dA на расстоянии r", "Patch dA at distance r"),
+        Tr::new("Проекция и точный ω", "Projection and exact ω"),
+        Tr::new(
+            "Ошибка приближения против s/r",
+            "Approximation error against s/r",
+        ),
+    ],
+};
 
 impl Lesson for SmallPatch {
-    fn id(&self) -> &'static str {
-        "small_patch"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr("Малая площадка", "Small patch")
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Рис. 3. Телесный угол малой площадки",
-            "Fig. 3. Solid angle of a small patch",
-        )
-    }
-    fn formula(&self) -> &'static str {
-        "dω ≈ dA cosθ / r²"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Квадрат площади dA = s² на расстоянии r, повёрнутый на угол θ. Приближение \
-             dA cosθ/r² тем точнее, чем меньше s/r: относительная ошибка убывает как (s/r)².",
-            "A square of area dA = s² at distance r, tilted by θ. The approximation \
-             dA cosθ/r² improves as s/r shrinks: the relative error falls as (s/r)².",
-        )
-    }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr("Площадка dA на расстоянии r", "Patch dA at distance r"),
-            lang.tr("Проекция и точный ω", "Projection and exact ω"),
-            lang.tr(
-                "Ошибка приближения против s/r",
-                "Approximation error against s/r",
-            ),
-        ]
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -246,16 +230,10 @@ impl Lesson for SmallPatch {
         ui.add(egui::Slider::new(&mut self.tilt_deg, 0.0..=85.0).text("θ, °"));
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
-            *self = s;
-        }
-        Ok(())
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(self)
     }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), self);
-    }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(self)
     }
 }

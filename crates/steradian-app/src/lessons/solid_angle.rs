@@ -1,8 +1,6 @@
 //! Lesson 2 — solid angle (lecture Fig. 2): ω = S / r², the area the radial projection
 //! of a shape cuts from a sphere of radius r centred at P over r²; ω/4π of all directions.
 
-use std::any::Any;
-
 use eframe::egui::{self, Color32};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -11,10 +9,10 @@ use steradian::radiometry::Emitter;
 use steradian::scene::Scene;
 use steradian::solid_angle;
 
-use super::{Cx, Lesson};
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::emitter::EmitterParams;
 use crate::format::readout;
-use crate::i18n::Lang;
+use crate::i18n::Tr;
 use crate::sphere::{self, Camera, Fill, SphereScene};
 
 /// The solid-angle lesson's state.
@@ -77,36 +75,35 @@ impl SolidAngle {
     }
 }
 
-impl Lesson for SolidAngle {
-    fn id(&self) -> &'static str {
-        "solid_angle"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr("Телесный угол", "Solid angle")
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr("Рис. 2. Телесный угол", "Fig. 2. Solid angle")
-    }
-    fn formula(&self) -> &'static str {
-        "ω = S / r²  [sr];   0 ≤ ω ≤ 4π"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Телесный угол, под которым тело видно из точки P, — площадь его радиальной \
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "solid_angle",
+    title: Tr::new("Телесный угол", "Solid angle"),
+    figure: Tr::new("Рис. 2. Телесный угол", "Fig. 2. Solid angle"),
+    formula: "ω = S / r²  [sr];   0 ≤ ω ≤ 4π",
+    text: Tr::new(
+        "Телесный угол, под которым тело видно из точки P, — площадь его радиальной \
              проекции на единичную сферу с центром в P. На сфере радиуса r площадь проекции \
              S растёт как r², а ω = S/r² не меняется.",
-            "The solid angle a body subtends at P is the area of its radial projection onto \
+        "The solid angle a body subtends at P is the area of its radial projection onto \
              the unit sphere centred at P. On a sphere of radius r the projected area S grows \
              as r², while ω = S/r² stays the same.",
-        )
-    }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr("Тело и точка P", "The body and point P"),
-            lang.tr("Лучи из P к контуру", "Rays from P to the outline"),
-            lang.tr("Проекция на сферу", "Projection onto the sphere"),
-            lang.tr("Сфера радиуса r: S/r²", "Sphere of radius r: S/r²"),
-        ]
+    ),
+    steps: &[
+        Tr::new("Тело и точка P", "The body and point P"),
+        Tr::new("Лучи из P к контуру", "Rays from P to the outline"),
+        Tr::new("Проекция на сферу", "Projection onto the sphere"),
+        Tr::new("Сфера радиуса r: S/r²", "Sphere of radius r: S/r²"),
+    ],
+};
+
+/// Points of the "points on the sphere" demonstration: enough to show the sphere's
+/// surface, few enough (and small) that the projection stays visible through them.
+const DEMO_POINTS: usize = 1500;
+
+impl Lesson for SolidAngle {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -115,10 +112,10 @@ impl Lesson for SolidAngle {
         let radius = if cx.step >= 3 { self.r } else { 1.0 };
         let focus = shape.as_ref().map(|s| 0.5 * (p + sphere::anchor(s)));
         let points = if self.show_points {
-            let fresh = sphere::demo_points_id(20_000, p, radius);
+            let fresh = sphere::demo_points_id(DEMO_POINTS, p, radius);
             if self.points_cache.as_ref().is_none_or(|c| c.id != fresh) {
                 self.points_cache = Some(sphere::demo_points(
-                    20_000,
+                    DEMO_POINTS,
                     p,
                     radius,
                     Color32::from_rgb(120, 255, 200),
@@ -196,12 +193,12 @@ impl Lesson for SolidAngle {
         );
         let s = omega
             .clone()
-            .and_then(|w| crate::core_api::sphere_area_of(w, self.r));
+            .and_then(|w| steradian::solid_angle::area_on_sphere(w, self.r));
         readout(ui, "S", &s, "");
         readout(
             ui,
             "S/r²",
-            &s.and_then(|s| crate::core_api::solid_angle_of_area(s, self.r)),
+            &s.and_then(|s| steradian::solid_angle::from_area_on_sphere(s, self.r)),
             "sr",
         );
         ui.separator();
@@ -234,16 +231,13 @@ impl Lesson for SolidAngle {
         });
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
-            *self = s;
-        }
-        Ok(())
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(self)
     }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), self);
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(self)
     }
-    fn apply_scene(&mut self, scene: &Scene) -> bool {
+    fn apply_scene(&mut self, _name: &str, scene: &Scene) -> bool {
         let Some(e) = scene.emitters().first() else {
             return false;
         };
@@ -260,8 +254,5 @@ impl Lesson for SolidAngle {
                 vec![Emitter::new(self.shape()?, 1.0, true)?],
             )
         })())
-    }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
     }
 }

@@ -2,16 +2,13 @@
 //! φ..φ+dφ on the unit sphere has sides h = dθ (along the meridian) and w = sinθ dφ (along
 //! the parallel, a circle of radius sinθ); its area is ≈ sinθ dθ dφ.
 
-use std::any::Any;
-
 use eframe::egui::{self, Color32, Stroke};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use super::{Cx, Lesson};
-use crate::core_api;
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::format::{field, readout};
-use crate::i18n::Lang;
+use crate::i18n::Tr;
 use crate::sphere::{self, Camera, Fill, SphereScene};
 
 /// The spherical-patch lesson's state (angles in degrees).
@@ -51,8 +48,8 @@ impl SphericalPatch {
     ///
     /// # Errors
     /// The core's error.
-    pub fn patch(&self) -> steradian::Result<core_api::SphericalPatch> {
-        core_api::spherical_patch(
+    pub fn patch(&self) -> steradian::Result<steradian::patch::SphericalPatch> {
+        steradian::patch::spherical_patch(
             self.theta_deg.to_radians(),
             self.dtheta_deg.to_radians(),
             self.phi_deg.to_radians(),
@@ -70,44 +67,39 @@ fn on_sphere(theta: f64, phi: f64) -> DVec3 {
     )
 }
 
-impl Lesson for SphericalPatch {
-    fn id(&self) -> &'static str {
-        "spherical_patch"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Площадка в сферических координатах",
-            "Spherical-coordinates patch",
-        )
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Рис. 5. Элемент телесного угла в координатах (θ, φ)",
-            "Fig. 5. Solid-angle element in (θ, φ)",
-        )
-    }
-    fn formula(&self) -> &'static str {
-        "dω = sinθ dθ dφ;   h = dθ,  w = sinθ dφ"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Площадка на единичной сфере между θ и θ+dθ, φ и φ+dφ. Сторона вдоль меридиана \
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "spherical_patch",
+    title: Tr::new(
+        "Площадка в сферических координатах",
+        "Spherical-coordinates patch",
+    ),
+    figure: Tr::new(
+        "Рис. 5. Элемент телесного угла в координатах (θ, φ)",
+        "Fig. 5. Solid-angle element in (θ, φ)",
+    ),
+    formula: "dω = sinθ dθ dφ;   h = dθ,  w = sinθ dφ",
+    text: Tr::new(
+        "Площадка на единичной сфере между θ и θ+dθ, φ и φ+dφ. Сторона вдоль меридиана \
              h = dθ, вдоль параллели (окружности радиуса sinθ) w = sinθ dφ. У полюса sinθ стремится к нулю \
              и площадка стягивается.",
-            "The patch of the unit sphere between θ and θ+dθ, φ and φ+dφ. Its side along the \
+        "The patch of the unit sphere between θ and θ+dθ, φ and φ+dφ. Its side along the \
              meridian is h = dθ, along the parallel (a circle of radius sinθ) w = sinθ dφ. \
              Toward the pole sinθ goes to 0 and the patch collapses.",
-        )
-    }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr("Углы θ и φ", "Angles θ and φ"),
-            lang.tr("Площадка dθ × dφ", "Patch dθ × dφ"),
-            lang.tr(
-                "Стороны h и w, окружность радиуса sinθ",
-                "Sides h and w, circle of radius sinθ",
-            ),
-        ]
+    ),
+    steps: &[
+        Tr::new("Углы θ и φ", "Angles θ and φ"),
+        Tr::new("Площадка dθ × dφ", "Patch dθ × dφ"),
+        Tr::new(
+            "Стороны h и w, окружность радиуса sinθ",
+            "Sides h and w, circle of radius sinθ",
+        ),
+    ],
+};
+
+impl Lesson for SphericalPatch {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -233,16 +225,10 @@ impl Lesson for SphericalPatch {
         }
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
-            *self = s;
-        }
-        Ok(())
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(self)
     }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), self);
-    }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(self)
     }
 }

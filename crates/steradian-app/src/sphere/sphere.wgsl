@@ -21,7 +21,7 @@ struct Uniforms {
     shape_color: vec4<f32>,
     sphere_color: vec4<f32>,
     grid_color: vec4<f32>,
-    verts: array<vec4<f32>, 8>,
+    verts: array<vec4<f32>, 64>,
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;

@@ -1,6 +1,6 @@
 //! Shared helper of the UI tests: a wgpu render state on a software or hardware adapter.
 //! With `CI=true` a missing adapter fails the test; elsewhere the test is skipped with
-//! a printed reason.
+//! a printed reason, recorded for `scripts/check.sh`'s summary ([`skip`]).
 
 use eframe::egui_wgpu;
 
@@ -20,13 +20,52 @@ pub fn render_state(test: &str) -> Option<egui_wgpu::RenderState> {
     if let Ok(rs) = made {
         return Some(rs);
     }
-    let ci = std::env::var("CI").is_ok_and(|v| v == "true");
-    assert!(
-        !ci,
-        "{test}: no wgpu adapter (CI=true requires one: install mesa-vulkan-drivers)"
+    skip(
+        test,
+        "no wgpu adapter (install mesa-vulkan-drivers for lavapipe)",
     );
-    eprintln!("{test}: SKIPPED, no wgpu adapter (install mesa-vulkan-drivers for lavapipe)");
     None
+}
+
+/// Skips the calling test for `reason`: fails it with `CI=true`, else prints the reason
+/// and records the skip in the file that `STERADIAN_SKIP_LOG` names (`scripts/check.sh`
+/// counts those as skipped, not passed: cargo captures a passing test's output).
+///
+/// # Panics
+/// When `CI=true`.
+pub fn skip(test: &str, reason: &str) {
+    let ci = std::env::var("CI").is_ok_and(|v| v == "true");
+    let log = std::env::var_os("STERADIAN_SKIP_LOG").map(std::path::PathBuf::from);
+    record_skip(test, reason, ci, log.as_deref());
+}
+
+/// [`skip`] with the environment passed in: panics when `ci`; else prints and appends
+/// one line `<test thread>: <reason>` to `log` (the test thread's name is the test's
+/// full path, unique per test).
+///
+/// # Panics
+/// When `ci`, or when the log cannot be written.
+pub fn record_skip(test: &str, reason: &str, ci: bool, log: Option<&std::path::Path>) {
+    assert!(!ci, "{test}: {reason} (CI=true requires it)");
+    eprintln!("{test}: SKIPPED, {reason}");
+    if let Some(log) = log {
+        use std::io::Write as _;
+        let name = std::thread::current()
+            .name()
+            .unwrap_or(test)
+            .replace('\n', " ");
+        let line = format!("{name}: {}\n", reason.replace('\n', " "));
+        let written = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(log)
+            .and_then(|mut f| f.write_all(line.as_bytes()));
+        assert!(
+            written.is_ok(),
+            "{test}: cannot record the skip in {}: {written:?}",
+            log.display()
+        );
+    }
 }
 
 // Not every UI test file uses every helper below (projection.rs only needs the render
@@ -51,17 +90,26 @@ mod app {
     /// The app as [`app_with`] builds it, before any frame has run (for a lesson that
     /// keeps asking for frames, where `Harness::run` would not settle).
     pub fn app_unrun(test: &str, options: Options) -> Option<Harness<'static, SteradianApp>> {
+        app_sized(test, options, egui::vec2(1280.0, 800.0))
+    }
+
+    /// [`app_unrun`] in a window of `size` pixels (the UI scale comes from `options`).
+    pub fn app_sized(
+        test: &str,
+        options: Options,
+        size: egui::Vec2,
+    ) -> Option<Harness<'static, SteradianApp>> {
         let rs = super::render_state(test)?;
         Some(
             Harness::builder()
-                .with_size(egui::vec2(1280.0, 800.0))
+                .with_size(size)
                 .renderer(egui_kittest::wgpu::WgpuTestRenderer::from_render_state(rs))
                 .build_eframe(move |cc| SteradianApp::new(cc, options)),
         )
     }
 
-    /// The app opened on `lesson` with fresh state and `run` (the `--run` option), before
-    /// any frame has run.
+    /// The app opened on `lesson` with fresh state and `run` (the `--run` option), at
+    /// its last step (everything shown), before any frame has run.
     pub fn app_launch(
         test: &str,
         lesson: &str,
@@ -71,6 +119,7 @@ mod app {
             test,
             Options {
                 lesson: Some(lesson.to_owned()),
+                step: Some(usize::MAX),
                 fresh: true,
                 run,
                 ..Options::default()
@@ -78,12 +127,14 @@ mod app {
         )
     }
 
-    /// The app opened on `lesson` (its registry id) with fresh state.
+    /// The app opened on `lesson` (its registry id) with fresh state, at its last step
+    /// (everything shown; a lesson opened fresh otherwise starts at step 1).
     pub fn app(test: &str, lesson: &str) -> Option<Harness<'static, SteradianApp>> {
         app_with(
             test,
             Options {
                 lesson: Some(lesson.to_owned()),
+                step: Some(usize::MAX),
                 fresh: true,
                 ..Options::default()
             },
@@ -124,4 +175,4 @@ mod app {
 }
 
 #[allow(unused_imports)]
-pub use app::{MemStorage, app, app_launch, app_unrun, app_with, assert_label};
+pub use app::{MemStorage, app, app_launch, app_sized, app_unrun, app_with, assert_label};

@@ -4,17 +4,17 @@
 //! refines, with and without sinθ, against Gauss–Legendre. All numbers from the core
 //! (`steradian::estimate::gallery`).
 
-use std::any::Any;
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 use eframe::egui::{self, Color32, Pos2, Stroke};
-use egui_plot::{GridMark, Legend, Line, Plot, PlotPoints, Points};
 use serde::{Deserialize, Serialize};
-use steradian::estimate::gallery::{self, ThetaPhiGrid, ThetaPhiLevel};
+use steradian::estimate::quadrature::{self, ThetaPhiGrid, ThetaPhiLevel};
 
-use super::{Cx, Lesson};
+mod plots;
+
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::format::{field, readout};
-use crate::i18n::Lang;
+use crate::i18n::Tr;
 
 /// The largest n_θ of the convergence plot.
 pub const PLOT_MAX_N_THETA: usize = 256;
@@ -120,15 +120,6 @@ fn draw_legend(
     );
 }
 
-fn pow10_label(mark: GridMark, _range: &std::ops::RangeInclusive<f64>) -> String {
-    let e = mark.value.round();
-    if (mark.value - e).abs() < 1e-9 {
-        format!("10^{e:.0}")
-    } else {
-        String::new()
-    }
-}
-
 impl ThetaPhi {
     fn refresh(&mut self) -> &Cache {
         let (nt, np, l0) = (self.n_theta, self.n_phi, self.l0);
@@ -139,9 +130,9 @@ impl ThetaPhi {
         self.cache.get_or_insert_with(|| Cache {
             key,
             l0,
-            grid: gallery::theta_phi_cells(nt, np, l0, true),
-            naive: gallery::theta_phi_cells(nt, np, l0, false),
-            levels: gallery::theta_phi_convergence(l0, PLOT_MAX_N_THETA),
+            grid: quadrature::theta_phi_cells(nt, np, l0, true),
+            naive: quadrature::theta_phi_cells(nt, np, l0, false),
+            levels: quadrature::theta_phi_convergence(l0, PLOT_MAX_N_THETA),
         })
     }
 
@@ -282,191 +273,55 @@ impl ThetaPhi {
             );
         }
     }
-
-    fn plot(ui: &mut egui::Ui, cache: &Cache, cx: Cx) {
-        let Ok(levels) = &cache.levels else {
-            return;
-        };
-        let here = cache
-            .grid
-            .as_ref()
-            .ok()
-            .filter(|g| g.error != 0.0)
-            .map(|g| {
-                [
-                    ((g.n_theta * g.n_phi) as f64).log10(),
-                    g.error.abs().log10(),
-                ]
-            });
-        let w = ui.available_width();
-        let h = ui.available_height();
-        ui.horizontal(|ui| {
-            ui.allocate_ui(egui::vec2((0.55 * w - 4.0).max(0.0), h), |ui| {
-                Self::error_plot(ui, levels, here, cx);
-            });
-            ui.allocate_ui(egui::vec2((0.45 * w - 4.0).max(0.0), h), |ui| {
-                Self::sum_plot(ui, cache, levels, cx);
-            });
-        });
-    }
-
-    /// The sums themselves against the number of cells, with π L₀ and the limit 2π L₀ of
-    /// the sum without sinθ (both from the core).
-    fn sum_plot(ui: &mut egui::Ui, cache: &Cache, levels: &[ThetaPhiLevel], cx: Cx) {
-        let Ok(g) = &cache.grid else {
-            return;
-        };
-        let l0 = cache.l0;
-        let limit = gallery::theta_phi_naive_limit(l0);
-        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
-            levels
-                .iter()
-                .map(|l| [(l.cells as f64).log10(), f(l)])
-                .collect()
-        };
-        let x_end = levels.last().map_or(1.0, |l| (l.cells as f64).log10());
-        Plot::new("theta_phi_sums")
-            .custom_x_axes(vec![
-                egui_plot::AxisHints::new_x().label_spacing(30.0..=40.0),
-            ])
-            .legend(Legend::default())
-            .x_axis_label(cx.lang.tr("число ячеек", "number of cells"))
-            .y_axis_label(cx.lang.tr("Σ, Вт/м²", "Σ, W/m²"))
-            .x_axis_formatter(pow10_label)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                let hline = |name: &str, y: f64| {
-                    Line::new(
-                        name.to_owned(),
-                        PlotPoints::from(vec![[0.0, y], [x_end, y]]),
-                    )
-                    .color(Color32::GRAY)
-                    .style(egui_plot::LineStyle::dashed_loose())
-                };
-                plot.line(hline("π L0", g.exact));
-                if cx.step >= 3 {
-                    plot.line(hline("2π L0", limit));
-                    plot.line(
-                        Line::new(
-                            cx.lang.tr("Σ без sinθ", "Σ without sinθ"),
-                            PlotPoints::from(pts(|l| l.naive_sum)),
-                        )
-                        .color(Color32::from_rgb(255, 110, 60)),
-                    );
-                }
-                plot.line(
-                    Line::new(
-                        cx.lang.tr("Σ с sinθ", "Σ with sinθ"),
-                        PlotPoints::from(pts(|l| l.midpoint_sum)),
-                    )
-                    .color(Color32::from_rgb(90, 180, 255)),
-                );
-            });
-    }
-
-    fn error_plot(ui: &mut egui::Ui, levels: &[ThetaPhiLevel], here: Option<[f64; 2]>, cx: Cx) {
-        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
-            levels
-                .iter()
-                .filter(|l| f(l) > 0.0)
-                .map(|l| [(l.cells as f64).log10(), f(l).log10()])
-                .collect()
-        };
-        Plot::new("theta_phi_error")
-            .custom_x_axes(vec![
-                egui_plot::AxisHints::new_x().label_spacing(30.0..=40.0),
-            ])
-            .legend(Legend::default())
-            .x_axis_label(cx.lang.tr("число ячеек", "number of cells"))
-            .y_axis_label(cx.lang.tr("|ошибка|, Вт/м²", "|error|, W/m²"))
-            .x_axis_formatter(pow10_label)
-            .y_axis_formatter(pow10_label)
-            .allow_scroll(false)
-            .show(ui, |plot| {
-                plot.line(
-                    Line::new(
-                        cx.lang.tr("средние точки с sinθ", "midpoint with sinθ"),
-                        PlotPoints::from(pts(|l| l.midpoint)),
-                    )
-                    .color(Color32::from_rgb(90, 180, 255)),
-                );
-                plot.line(
-                    Line::new(
-                        cx.lang.tr(
-                            "без sinθ (theta-phi-naive)",
-                            "sinθ forgotten (theta-phi-naive)",
-                        ),
-                        PlotPoints::from(pts(|l| l.naive)),
-                    )
-                    .color(Color32::from_rgb(255, 110, 60)),
-                );
-                plot.line(
-                    Line::new("Gauss–Legendre", PlotPoints::from(pts(|l| l.gauss)))
-                        .color(Color32::from_rgb(120, 220, 120)),
-                );
-                if let Some(h) = here {
-                    plot.points(
-                        Points::new(cx.lang.tr("текущая сетка", "current grid"), vec![h])
-                            .radius(6.0)
-                            .color(Color32::WHITE),
-                    );
-                }
-            });
-    }
 }
 
-impl Lesson for ThetaPhi {
-    fn id(&self) -> &'static str {
-        "theta_phi"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Сферические координаты и E = πL0",
-            "Spherical coordinates and E = πL0",
-        )
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Рис. 5. Площадка dω = sinθ dθ dφ; равномерное небо",
-            "Fig. 5. The patch dω = sinθ dθ dφ; a uniform sky",
-        )
-    }
-    fn formula(&self) -> &'static str {
-        "E = ∫∫ L0 cosθ sinθ dθ dφ = π L0   (0 ≤ θ ≤ π/2, 0 ≤ φ ≤ 2π)"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Полусфера разрезана на n_θ × n_φ ячеек. Ячейка — площадка со сторонами h = dθ и \
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "theta_phi",
+    title: Tr::new(
+        "Сферические координаты и E = πL0",
+        "Spherical coordinates and E = πL0",
+    ),
+    figure: Tr::new(
+        "Рис. 5. Площадка dω = sinθ dθ dφ; равномерное небо",
+        "Fig. 5. The patch dω = sinθ dθ dφ; a uniform sky",
+    ),
+    formula: "E = ∫∫ L_0 cosθ sinθ dθ dφ = π L_0;   0 ≤ θ ≤ π/2,  0 ≤ φ ≤ 2π",
+    text: Tr::new(
+        "Полусфера разрезана на n_θ × n_φ ячеек. Ячейка — площадка со сторонами h = dθ и \
              w = sinθ dφ, её телесный угол dω = sinθ dθ dφ. Равномерное небо яркости L0 \
              даёт в ячейке L0 cosθ sinθ dθ dφ, а сумма всех ячеек стремится к π L0. Если \
              забыть sinθ, сумма стремится к 2π L0 — вдвое больше. На виде сверху площадь \
              ячейки равна cosθ dω: она пропорциональна её вкладу.",
-            "The hemisphere cut into n_θ × n_φ cells. A cell is a patch with sides h = dθ and \
+        "The hemisphere cut into n_θ × n_φ cells. A cell is a patch with sides h = dθ and \
              w = sinθ dφ, its solid angle dω = sinθ dθ dφ. A uniform sky of radiance L0 \
              gives L0 cosθ sinθ dθ dφ in a cell, and the sum over the cells tends to π L0. \
              With sinθ forgotten the sum tends to 2π L0, twice too much. In the top view a \
              cell's area is cosθ dω: proportional to its contribution.",
-        )
-    }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr(
-                "Сетка (θ, φ): стороны h = dθ, w = sinθ dφ",
-                "The (θ, φ) grid: sides h = dθ, w = sinθ dφ",
-            ),
-            lang.tr(
-                "Вклад ячейки L0 cosθ sinθ dθ dφ (цвет)",
-                "A cell's contribution L0 cosθ sinθ dθ dφ (colour)",
-            ),
-            lang.tr(
-                "Сумма стремится к π L0; ошибка против числа ячеек",
-                "The sum tends to π L0; the error against the number of cells",
-            ),
-            lang.tr(
-                "Без sinθ: предел 2π L0, а не π L0",
-                "Without sinθ: the limit is 2π L0, not π L0",
-            ),
-        ]
+    ),
+    steps: &[
+        Tr::new(
+            "Сетка (θ, φ): стороны h = dθ, w = sinθ dφ",
+            "The (θ, φ) grid: sides h = dθ, w = sinθ dφ",
+        ),
+        Tr::new(
+            "Вклад ячейки L0 cosθ sinθ dθ dφ (цвет)",
+            "A cell's contribution L0 cosθ sinθ dθ dφ (colour)",
+        ),
+        Tr::new(
+            "Сумма стремится к π L0; ошибка против числа ячеек",
+            "The sum tends to π L0; the error against the number of cells",
+        ),
+        Tr::new(
+            "Без sinθ: предел 2π L0, а не π L0",
+            "Without sinθ: the limit is 2π L0, not π L0",
+        ),
+    ],
+};
+
+impl Lesson for ThetaPhi {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -508,8 +363,8 @@ impl Lesson for ThetaPhi {
         );
         readout(
             ui,
-            lang.tr("закрытая форма πL0·Δθ/sinΔθ", "closed form πL0·Δθ/sinΔθ"),
-            &gallery::theta_phi_midpoint_closed_form(self.n_theta, self.l0),
+            lang.tr("аналитически πL₀·Δθ/sinΔθ", "closed form πL0·Δθ/sinΔθ"),
+            &quadrature::theta_phi_midpoint_closed_form(self.n_theta, self.l0),
             "W/m²",
         );
         if cx.step >= 3 {
@@ -523,16 +378,16 @@ impl Lesson for ThetaPhi {
             readout(
                 ui,
                 lang.tr(
-                    "закрытая форма πL0·Δθ/sin(Δθ/2)",
+                    "аналитически πL₀·Δθ/sin(Δθ/2)",
                     "closed form πL0·Δθ/sin(Δθ/2)",
                 ),
-                &gallery::theta_phi_naive_closed_form(self.n_theta, self.l0),
+                &quadrature::theta_phi_naive_closed_form(self.n_theta, self.l0),
                 "W/m²",
             );
             readout(
                 ui,
                 lang.tr("предел без sinθ 2π L0", "limit without sinθ 2π L0"),
-                &Ok(gallery::theta_phi_naive_limit(self.l0)),
+                &Ok(quadrature::theta_phi_naive_limit(self.l0)),
                 "W/m²",
             );
         }
@@ -549,16 +404,10 @@ impl Lesson for ThetaPhi {
         );
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Self>(storage, self.id())? {
-            *self = s;
-        }
-        Ok(())
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(self)
     }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), self);
-    }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(self)
     }
 }

@@ -5,133 +5,28 @@
 //! directions with pdf ~ cosθ over it (projected solid angle). All four converge to the
 //! core's analytic E; the hit rate explains why the first converges slowest.
 
-use std::any::Any;
-
 use eframe::egui::{self, Color32, Stroke};
 use egui_plot::{Line, Plot, PlotPoints};
 use glam::DVec3;
-use serde::{Deserialize, Serialize};
 use steradian::estimate::estimators::EstimatorKind;
 use steradian::estimate::trace::{RunningEstimate, Tracer};
-use steradian::geometry::{Receiver, Rectangle, Shape};
-use steradian::radiometry::Emitter;
+use steradian::geometry::{Rectangle, Shape};
 use steradian::sampling::area::invert_rectangle;
-use steradian::sampling::points::PointSet;
-use steradian::scene::Scene;
 
-use super::irradiance::POINTS;
-use super::{Cx, Lesson};
-use crate::emitter::{EmitterParams, Kind};
+mod settings;
+
+pub use settings::Settings;
+
+use super::common::{self, Key, with_legend};
+use super::sampling::{self, Sampled, Samples, SamplingRun};
+use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::format::readout;
 use crate::hemisphere::{self, Disc};
-use crate::i18n::Lang;
-
-/// The lesson's inputs (saved).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct Settings {
-    /// Width of the rectangle (along X before tilting).
-    pub width: f64,
-    /// Depth of the rectangle (along Y).
-    pub depth: f64,
-    /// Height of its centre above the receiver.
-    pub height: f64,
-    /// Tilt of its normal from −Z, degrees.
-    pub tilt_deg: f64,
-    /// Offset of its centre along X.
-    pub offset: f64,
-    /// Cosine (true) or uniform hemisphere sampling in panel 1.
-    pub cosine: bool,
-    /// Index into the point sets.
-    pub points: usize,
-    /// The seed.
-    pub seed: u64,
-    /// N, samples of each run.
-    pub samples: u64,
-    /// Samples of each estimator per frame while running.
-    pub per_frame: u32,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Self {
-            width: 1.0,
-            depth: 1.0,
-            height: 1.0,
-            tilt_deg: 0.0,
-            offset: 0.0,
-            cosine: true,
-            points: 0,
-            seed: 1,
-            samples: 1024,
-            per_frame: 16,
-        }
-    }
-}
-
-impl Settings {
-    /// The light's placement.
-    #[must_use]
-    pub fn params(&self) -> EmitterParams {
-        EmitterParams {
-            kind: Kind::Rectangle,
-            center: [self.offset, 0.0, self.height],
-            tilt_deg: self.tilt_deg,
-            turn_deg: 0.0,
-            size: self.width,
-            size2: self.depth,
-        }
-    }
-
-    /// The core scene: receiver at the origin facing +Z, the rectangle light, L = 1.
-    ///
-    /// # Errors
-    /// The core's error.
-    pub fn scene(&self) -> steradian::Result<Scene> {
-        let light = Emitter::new(self.params().shape()?, 1.0, true)?;
-        Scene::new(Receiver::new(DVec3::ZERO, DVec3::Z)?, None, vec![light])
-    }
-
-    /// The four estimators, in panel order.
-    #[must_use]
-    pub fn kinds(&self) -> [EstimatorKind; 4] {
-        [
-            if self.cosine {
-                EstimatorKind::CosineHemisphere
-            } else {
-                EstimatorKind::UniformHemisphere
-            },
-            EstimatorKind::Area,
-            EstimatorKind::SolidAngle,
-            EstimatorKind::ProjectedSolidAngle,
-        ]
-    }
-
-    /// The point set chosen.
-    #[must_use]
-    pub fn point_set(&self) -> PointSet {
-        POINTS[self.points.min(POINTS.len() - 1)]
-    }
-
-    /// The run of panel `i` (seed, run 0, N samples), from the core.
-    ///
-    /// # Errors
-    /// The core's error.
-    pub fn tracer(&self, i: usize) -> steradian::Result<Tracer> {
-        Tracer::new(
-            &self.scene()?,
-            self.kinds()[i],
-            self.point_set(),
-            self.seed,
-            0,
-            self.samples,
-        )
-    }
-}
+use crate::i18n::{Lang, Tr};
 
 /// What a panel draws of one sample.
 #[derive(Debug, Clone, Copy)]
-enum Mark {
+enum SampleMark {
     /// A direction.
     Dir(DVec3, Color32),
     /// A point on the rectangle in its (u, v) coordinates.
@@ -142,25 +37,32 @@ enum Mark {
 struct Method {
     tracer: steradian::Result<Tracer>,
     estimate: RunningEstimate,
-    marks: Vec<Mark>,
+    marks: Vec<SampleMark>,
     /// (log10 N, log10 |relative error|).
     history: Vec<[f64; 2]>,
 }
 
-struct Run {
+/// The four estimators' runs of one setting, with the exact E.
+pub struct Run {
     exact: steradian::Result<f64>,
     rect: Option<Rectangle>,
     methods: Vec<Method>,
 }
 
 /// The rectangle-light lesson.
-#[derive(Default)]
 pub struct RectangleLight {
     /// The inputs.
     pub settings: Settings,
-    /// Whether samples are being taken each frame.
-    pub running: bool,
-    run: Option<(Settings, Run)>,
+    run: SamplingRun<Settings, Run>,
+}
+
+impl Default for RectangleLight {
+    fn default() -> Self {
+        Self {
+            settings: Settings::default(),
+            run: SamplingRun::new(Run::new),
+        }
+    }
 }
 
 const COLORS: [Color32; 4] = [
@@ -177,21 +79,19 @@ fn panel_name(i: usize, kind: EstimatorKind, lang: Lang) -> String {
         2 => lang.tr("3. телесный угол", "3. solid angle"),
         _ => lang.tr("4. проекц. телесный угол", "4. projected solid angle"),
     };
-    format!("{what} ({})", kind.name())
+    let method = crate::i18n::method_name(kind, lang);
+    if what.ends_with(method) {
+        what.to_owned()
+    } else {
+        format!("{what}: {method}")
+    }
 }
 
-impl RectangleLight {
-    fn ensure(&mut self) {
-        if self.run.as_ref().is_some_and(|(s, _)| *s == self.settings) {
-            return;
-        }
-        let s = &self.settings;
-        let scene = s.scene();
-        let run = Run {
-            exact: scene
-                .as_ref()
-                .map_err(Clone::clone)
-                .and_then(|sc| sc.evaluate().map(|e| e.irradiance)),
+impl Run {
+    /// The runs of `s` (no samples taken), with the core's exact E.
+    fn new(s: &Settings) -> Self {
+        Self {
+            exact: s.scene().and_then(|sc| sc.evaluate().map(|e| e.irradiance)),
             rect: match s.params().shape() {
                 Ok(Shape::Rectangle(r)) => Some(r),
                 _ => None,
@@ -204,28 +104,24 @@ impl RectangleLight {
                     history: Vec::new(),
                 })
                 .collect(),
-        };
-        self.run = Some((s.clone(), run));
-        self.running = false;
+        }
     }
+}
 
+impl Samples for Run {
     /// Takes the next `count` samples of every estimator (fewer at the runs' end).
-    pub fn take(&mut self, count: u64) {
-        self.ensure();
-        let Some((_, run)) = &mut self.run else {
-            return;
-        };
-        let exact = run.exact.as_ref().ok().copied();
+    fn take(&mut self, count: u64) -> bool {
+        let exact = self.exact.as_ref().ok().copied();
         let scale = exact.unwrap_or(1.0);
         let mut done = true;
-        for (i, m) in run.methods.iter_mut().enumerate() {
+        for (i, m) in self.methods.iter_mut().enumerate() {
             let Ok(t) = &m.tracer else { continue };
             let k = m.estimate.count();
             for s in t.samples(k, k + count) {
                 m.estimate.push(&s);
                 if let Some(p) = s.parts.first() {
-                    let mark = match (i, p.point, &run.rect) {
-                        (0, _, _) => Mark::Dir(
+                    let mark = match (i, p.point, &self.rect) {
+                        (0, _, _) => SampleMark::Dir(
                             p.dir,
                             if p.hit.is_some() {
                                 hemisphere::HIT
@@ -233,13 +129,14 @@ impl RectangleLight {
                                 hemisphere::MISS
                             },
                         ),
-                        (_, Some(x), Some(r)) => Mark::Uv(
+                        (_, Some(x), Some(r)) => SampleMark::Uv(
                             invert_rectangle(x, r).unwrap_or([0.5, 0.5]),
                             hemisphere::contribution_color(s.contribution, scale),
                         ),
-                        _ => {
-                            Mark::Dir(p.dir, hemisphere::contribution_color(s.contribution, scale))
-                        }
+                        _ => SampleMark::Dir(
+                            p.dir,
+                            hemisphere::contribution_color(s.contribution, scale),
+                        ),
                     };
                     m.marks.push(mark);
                 }
@@ -253,22 +150,26 @@ impl RectangleLight {
             }
             done &= m.estimate.count() >= t.len();
         }
-        if done {
-            self.running = false;
-        }
+        done
     }
+}
 
-    /// Starts the runs over.
-    pub fn reset(&mut self) {
-        self.run = None;
-        self.ensure();
+impl Sampled for RectangleLight {
+    type Settings = Settings;
+    type Run = Run;
+    fn sampling(&mut self) -> (&mut SamplingRun<Settings, Self::Run>, &Settings) {
+        (&mut self.run, &self.settings)
     }
+    fn sampling_run(&self) -> &SamplingRun<Settings, Self::Run> {
+        &self.run
+    }
+}
 
+impl RectangleLight {
     /// The running estimate of panel `i` (0..4), if its estimator applies.
     #[must_use]
     pub fn estimate(&self, i: usize) -> Option<RunningEstimate> {
-        let (_, run) = self.run.as_ref()?;
-        let m = run.methods.get(i)?;
+        let m = self.run.run()?.methods.get(i)?;
         m.tracer.is_ok().then_some(m.estimate)
     }
 
@@ -295,7 +196,7 @@ impl RectangleLight {
                 egui::StrokeKind::Middle,
             );
             for mark in &m.marks {
-                if let Mark::Uv([u, v], c) = mark {
+                if let SampleMark::Uv([u, v], c) = mark {
                     let q = egui::pos2(area.left() + w * *u as f32, area.top() + h * *v as f32);
                     painter.circle_filled(q, 2.0, *c);
                 }
@@ -316,7 +217,7 @@ impl RectangleLight {
             );
         }
         for mark in &m.marks {
-            if let Mark::Dir(d, c) = mark
+            if let SampleMark::Dir(d, c) = mark
                 && let Some(q) = disc.to_screen(*d)
             {
                 painter.circle_filled(q, 1.8, *c);
@@ -325,75 +226,57 @@ impl RectangleLight {
     }
 }
 
-/// The caveat shown with jittered points: the strata are laid out for the whole run.
-pub(super) fn jittered_note(ui: &mut egui::Ui, lang: Lang) {
-    ui.label(
-        egui::RichText::new(lang.tr(
-            "jittered: страты рассчитаны на всё N, поэтому первые k < N точек покрывают \
-             лишь часть квадрата; промежуточная оценка — не оценка по k точкам, честна \
-             только итоговая при N.",
-            "jittered: the strata are laid out for the whole N, so the first k < N points \
-             cover part of the square only; the running estimate is not a k-point estimate, \
-             only the final one at N is.",
-        ))
-        .small()
-        .color(ui.visuals().warn_fg_color),
-    );
-}
-
-impl Lesson for RectangleLight {
-    fn id(&self) -> &'static str {
-        "rectangle_light"
-    }
-    fn title(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Прямоугольный источник: направления и площадь",
-            "The rectangle light: directions vs area",
-        )
-    }
-    fn figure(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Раздел 3. Интеграл по направлениям и по площади",
-            "Section 3. The integral over directions and over area",
-        )
-    }
-    fn formula(&self) -> &'static str {
-        "∫Ω F dω = ∫S F cosθ_o / R² dA;   E = ∫S L cosθ_i cosθ_o / R² dA"
-    }
-    fn text(&self, lang: Lang) -> &'static str {
-        lang.tr(
-            "Один и тот же E при одном N четырьмя способами: направления по полусфере \
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "rectangle_light",
+    title: Tr::new(
+        "Прямоугольный источник: направления и площадь",
+        "The rectangle light: directions vs area",
+    ),
+    figure: Tr::new(
+        "Раздел 3. Интеграл по направлениям и по площади",
+        "Section 3. The integral over directions and over area",
+    ),
+    formula: "∫_Ω F dω = ∫_S F cosθ_o / R² dA;   E = ∫_S L cosθ_i cosθ_o / R² dA",
+    text: Tr::new(
+        "Один и тот же E при одном N четырьмя способами: направления по полусфере \
              (попадания и промахи), точки на площади прямоугольника с весом \
              cosθ_i cosθ_o / R², направления в его телесном угле (сферический прямоугольник \
              Уренья) и в проекции телесного угла (pdf ~ cosθ). Все сходятся к точному E.",
-            "The same E with the same N four ways: hemisphere directions (hits and misses), \
+        "The same E with the same N four ways: hemisphere directions (hits and misses), \
              points on the rectangle's area weighted by cosθ_i cosθ_o / R², directions in its \
              solid angle (Ureña's spherical rectangle) and in its projected solid angle \
              (pdf ~ cosθ). All converge to the exact E.",
-        )
+    ),
+    steps: &[
+        Tr::new(
+            "Выборка полусферы: попадания и промахи",
+            "Hemisphere sampling: hits and misses",
+        ),
+        Tr::new("Выборка по площади", "Area sampling"),
+        Tr::new("Выборка телесного угла", "Solid-angle sampling"),
+        Tr::new(
+            "Выборка проекции телесного угла",
+            "Projected-solid-angle sampling",
+        ),
+        Tr::new(
+            "Сходимость: |ошибка| против N",
+            "Convergence: |error| against N",
+        ),
+    ],
+};
+
+impl Lesson for RectangleLight {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
     }
-    fn steps(&self, lang: Lang) -> Vec<&'static str> {
-        vec![
-            lang.tr(
-                "Выборка полусферы: попадания и промахи",
-                "Hemisphere sampling: hits and misses",
-            ),
-            lang.tr("Выборка по площади", "Area sampling"),
-            lang.tr("Выборка телесного угла", "Solid-angle sampling"),
-            lang.tr(
-                "Выборка проекции телесного угла",
-                "Projected-solid-angle sampling",
-            ),
-            lang.tr(
-                "Сходимость: |ошибка| против N",
-                "Convergence: |error| against N",
-            ),
-        ]
+
+    fn tick(&mut self, ctx: &egui::Context, _cx: Cx) {
+        self.run.tick(ctx, &self.settings, self.settings.per_frame);
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
-        self.ensure();
-        let Some((settings, run)) = &self.run else {
+        let Some((settings, run)) = self.run.get() else {
             return;
         };
         let kinds = settings.kinds();
@@ -431,52 +314,37 @@ impl Lesson for RectangleLight {
                     );
                 }
             }
-            Plot::new("rectangle_light_convergence")
-                .x_axis_label("log10 N")
-                .y_axis_label(cx.lang.tr("log10 |отн. ошибка|", "log10 |relative error|"))
-                .allow_scroll(false)
-                .include_x(0.0)
-                .include_x((settings.samples as f64).log10())
-                .include_y(0.5)
-                .include_y(-4.0)
-                .legend(egui_plot::Legend::default())
-                .show(ui, |plot| {
-                    for (i, m) in run.methods.iter().enumerate() {
-                        plot.line(
-                            Line::new(kinds[i].name(), PlotPoints::from(m.history.clone()))
-                                .color(COLORS[i]),
-                        );
-                    }
-                });
+            let keys: Vec<Key> = (0..run.methods.len())
+                .map(|i| Key::new(kinds[i].name(), COLORS[i], common::Mark::Line))
+                .collect();
+            with_legend(ui, &keys, |ui| {
+                Plot::new("rectangle_light_convergence")
+                    .x_axis_label("log10 N")
+                    .y_axis_label(cx.lang.tr("log10 |отн. ошибка|", "log10 |relative error|"))
+                    .allow_scroll(false)
+                    .include_x(0.0)
+                    .include_x((settings.samples as f64).log10())
+                    .include_y(0.5)
+                    .include_y(-4.0)
+                    .show(ui, |plot| {
+                        for (i, m) in run.methods.iter().enumerate() {
+                            plot.line(
+                                Line::new(kinds[i].name(), PlotPoints::from(m.history.clone()))
+                                    .color(COLORS[i]),
+                            );
+                        }
+                    })
+                    .response
+                    .rect
+            });
         }
     }
 
     #[allow(clippy::too_many_lines)] // readouts of four estimators, then the controls
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let lang = cx.lang;
-        self.ensure();
-        if self.running {
-            self.take(u64::from(self.settings.per_frame.max(1)));
-            ui.ctx().request_repaint();
-        }
-        ui.horizontal(|ui| {
-            if ui.button(lang.tr("шаг", "step")).clicked() {
-                self.running = false;
-                self.take(1);
-            }
-            let run_text = if self.running {
-                lang.tr("пауза", "pause")
-            } else {
-                lang.tr("пуск", "run")
-            };
-            if ui.button(run_text).clicked() {
-                self.running = !self.running;
-            }
-            if ui.button(lang.tr("сброс", "reset")).clicked() {
-                self.reset();
-            }
-        });
-        if let Some((settings, run)) = &self.run {
+        self.run.row(ui, lang, &self.settings);
+        if let Some((settings, run)) = self.run.get() {
             readout(ui, lang.tr("точное E", "exact E"), &run.exact, "W/m²");
             let kinds = settings.kinds();
             for (i, m) in run.methods.iter().enumerate() {
@@ -493,13 +361,21 @@ impl Lesson for RectangleLight {
                     continue;
                 }
                 let ok = |v: f64| -> steradian::Result<f64> { Ok(v) };
-                readout(ui, &format!("{name}: E ≈"), &ok(est.mean()), "W/m²");
                 readout(
                     ui,
-                    &format!("{name}: {}", lang.tr("ст. ошибка", "std. error")),
-                    &ok(est.std_error()),
+                    &format!("{name}: {}", lang.tr("оценка E", "estimate E")),
+                    &ok(est.mean()),
                     "W/m²",
                 );
+                // One sample has no standard error.
+                if est.count() > 1 {
+                    readout(
+                        ui,
+                        &format!("{name}: {}", lang.tr("ст. ошибка", "std. error")),
+                        &ok(est.std_error()),
+                        "W/m²",
+                    );
+                }
                 let rel = run
                     .exact
                     .as_ref()
@@ -571,7 +447,7 @@ impl Lesson for RectangleLight {
                 "hemisphere: cosine sampling",
             ),
         );
-        super::irradiance::run_controls(
+        sampling::run_controls(
             ui,
             lang,
             (&mut s.points, &mut s.samples, &mut s.seed, &mut s.per_frame),
@@ -579,25 +455,22 @@ impl Lesson for RectangleLight {
         );
     }
 
-    fn load(&mut self, storage: &dyn eframe::Storage) -> Result<(), String> {
-        if let Some(s) = super::load_state::<Settings>(storage, self.id())? {
-            self.settings = s;
-            self.run = None;
-        }
-        Ok(())
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(&mut self.settings)
     }
-    fn save(&self, storage: &mut dyn eframe::Storage) {
-        super::save_state(storage, self.id(), &self.settings);
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(&self.settings)
     }
     /// Takes samples every frame, as the run button does.
     fn start_run(&mut self, ctx: &egui::Context) -> bool {
-        // A new run (changed settings) starts paused: build it first.
-        self.ensure();
-        self.running = true;
-        ctx.request_repaint();
+        self.run.start(ctx, &self.settings);
         true
     }
-    fn as_any_mut(&mut self) -> &mut dyn Any {
-        self
+    /// Every step shows the methods' panels.
+    fn run_from_step(&self) -> Option<usize> {
+        Some(0)
+    }
+    fn has_run(&self) -> bool {
+        self.run.get().is_some()
     }
 }

@@ -1,0 +1,438 @@
+//! Lesson 6 — irradiance as an integral over directions: E(p, n) = ∫Ω L cosθ dω,
+//! estimated by sampling directions over the receiver's hemisphere. The directions are
+//! drawn on the unit sphere as they are taken (a few per frame, a fixed number of samples
+//! per frame), each coloured by its contribution L cosθ / pdf; the running estimate is
+//! plotted against N with the exact E of the core's `Scene::evaluate`.
+
+use eframe::egui::{self, Color32};
+use egui_plot::{Line, Plot, PlotPoints};
+use glam::DVec3;
+use steradian::estimate::estimators::SampleTrace;
+use steradian::estimate::trace::{RunningEstimate, Tracer};
+
+mod settings;
+
+pub use settings::{ESTIMATORS, Light, Settings};
+
+use super::sampling::{self, Sampled, Samples, SamplingRun};
+use super::{Cx, Lesson, LessonInfo, Saved};
+use crate::format::{number, readout};
+use crate::hemisphere;
+use crate::i18n::Tr;
+use crate::sphere::{self, Camera, Fill, SphereScene};
+
+/// A run in progress: the tracer, the estimate so far and what is drawn of it.
+pub struct Run {
+    tracer: Tracer,
+    exact: steradian::Result<f64>,
+    estimate: RunningEstimate,
+    /// (direction, colour) of every sample taken.
+    dirs: Vec<(DVec3, Color32)>,
+    /// The last sample taken.
+    last: Option<SampleTrace>,
+    /// (N, estimate) after each sample.
+    history: Vec<[f64; 2]>,
+}
+
+/// The irradiance lesson.
+pub struct Irradiance {
+    /// The inputs.
+    pub settings: Settings,
+    /// The camera.
+    pub camera: Camera,
+    run: SamplingRun<Settings, steradian::Result<Run>>,
+}
+
+impl Default for Irradiance {
+    fn default() -> Self {
+        Self {
+            settings: Settings::default(),
+            // From higher up than the default, so that a light above is seen face on.
+            camera: Camera {
+                pitch: 0.75,
+                distance: 7.0,
+                ..Camera::default()
+            },
+            run: SamplingRun::new(Run::new),
+        }
+    }
+}
+
+impl Run {
+    /// The run of `settings` (no samples taken), with the exact E of the core's evaluation.
+    fn new(settings: &Settings) -> steradian::Result<Self> {
+        settings.tracer().map(|tracer| Self {
+            tracer,
+            exact: settings
+                .scene()
+                .and_then(|s| s.evaluate())
+                .map(|e| e.irradiance),
+            estimate: RunningEstimate::new(),
+            dirs: Vec::new(),
+            last: None,
+            history: Vec::new(),
+        })
+    }
+}
+
+impl Samples for steradian::Result<Run> {
+    fn take(&mut self, count: u64) -> bool {
+        let Ok(run) = self else {
+            return true;
+        };
+        let k = run.estimate.count();
+        let scale = run.exact.as_ref().copied().unwrap_or(1.0);
+        for s in run.tracer.samples(k, k + count) {
+            run.estimate.push(&s);
+            if let Some(p) = s.parts.first() {
+                run.dirs
+                    .push((p.dir, hemisphere::contribution_color(s.contribution, scale)));
+            }
+            run.history
+                .push([run.estimate.count() as f64, run.estimate.mean()]);
+            run.last = Some(s);
+        }
+        run.estimate.count() >= run.tracer.len()
+    }
+}
+
+impl Sampled for Irradiance {
+    type Settings = Settings;
+    type Run = steradian::Result<Run>;
+    fn sampling(&mut self) -> (&mut SamplingRun<Settings, Self::Run>, &Settings) {
+        (&mut self.run, &self.settings)
+    }
+    fn sampling_run(&self) -> &SamplingRun<Settings, Self::Run> {
+        &self.run
+    }
+}
+
+impl Irradiance {
+    /// The running estimate (samples taken so far), if the scene is valid.
+    #[must_use]
+    pub fn estimate(&self) -> Option<RunningEstimate> {
+        match self.run.run() {
+            Some(Ok(run)) => Some(run.estimate),
+            _ => None,
+        }
+    }
+}
+
+/// What the lesson is: id, title, figure, formula, text and steps in both languages.
+pub const INFO: LessonInfo = LessonInfo {
+    id: "irradiance",
+    title: Tr::new(
+        "Облучённость как интеграл по направлениям",
+        "Irradiance as an integral over directions",
+    ),
+    figure: Tr::new(
+        "Облучённость E(p, n): выборка направлений",
+        "Irradiance E(p, n): sampling directions",
+    ),
+    formula: "E(p,n) = ∫_Ω L cosθ dω ≈ (1/N) Σ L(ω_k) cosθ_k / pdf(ω_k)",
+    text: Tr::new(
+        "Точка p с нормалью n принимает свет со всей полусферы направлений. Монте-Карло \
+             берёт направления ω_k с плотностью pdf и усредняет L cosθ / pdf: каждое \
+             направление окрашено по своему вкладу. Среднее сходится к точному E.",
+        "A point p with normal n receives light from the whole hemisphere of directions. \
+             Monte Carlo takes directions ω_k with density pdf and averages L cosθ / pdf: each \
+             direction is coloured by its contribution. The mean converges to the exact E.",
+    ),
+    steps: &[
+        Tr::new("Приёмник p и нормаль n", "Receiver p and normal n"),
+        Tr::new("Одно направление и его cosθ", "One direction and its cosθ"),
+        Tr::new(
+            "Много направлений, цвет — вклад",
+            "Many directions, coloured by contribution",
+        ),
+        Tr::new("Текущая оценка против N", "The running estimate against N"),
+    ],
+};
+
+impl Lesson for Irradiance {
+    fn info(&self) -> &'static LessonInfo {
+        &INFO
+    }
+
+    fn tick(&mut self, ctx: &egui::Context, _cx: Cx) {
+        self.run.tick(ctx, &self.settings, self.settings.per_frame);
+    }
+
+    fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let n = self.settings.normal();
+        let shape = self.settings.light.params().and_then(|p| p.shape().ok());
+        let run = match self.run.run() {
+            Some(Ok(run)) => Some(run),
+            _ => None,
+        };
+        let points = if cx.step >= 2 {
+            run.map(|r| {
+                hemisphere::direction_points(
+                    (self.run.generation() << 32) | r.estimate.count(),
+                    DVec3::ZERO,
+                    1.0,
+                    &r.dirs,
+                )
+            })
+        } else {
+            None
+        };
+        let focus = shape.as_ref().map(|s| 0.4 * sphere::anchor(s));
+        let scene = SphereScene {
+            horizon: Some(n),
+            shape,
+            focus,
+            fill: Fill::Projection,
+            points,
+            ..SphereScene::default()
+        };
+        let size = if cx.step >= 3 {
+            egui::vec2(ui.available_width(), ui.available_height() * 0.6)
+        } else {
+            ui.available_size()
+        };
+        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, Some(size));
+        let painter = ui.painter_at(resp.rect);
+        let text = ui.visuals().text_color();
+        proj.line(
+            &painter,
+            DVec3::ZERO,
+            1.4 * n,
+            egui::Stroke::new(2.5, Color32::LIGHT_GREEN),
+        );
+        proj.text(&painter, 1.4 * n, "n", Color32::LIGHT_GREEN);
+        proj.text(&painter, DVec3::ZERO, "p", text);
+        if cx.step >= 1
+            && let Some(last) = run.and_then(|r| r.last.as_ref())
+            && let Some(part) = last.parts.first()
+        {
+            let color = run.map_or(Color32::WHITE, |r| {
+                hemisphere::contribution_color(
+                    last.contribution,
+                    r.exact.as_ref().copied().unwrap_or(1.0),
+                )
+            });
+            proj.line(
+                &painter,
+                DVec3::ZERO,
+                part.dir,
+                egui::Stroke::new(2.5, color),
+            );
+            // The foot of ω on the normal: the length cosθ.
+            proj.line(
+                &painter,
+                part.dir,
+                part.cos_theta * n,
+                egui::Stroke::new(1.0, Color32::GRAY),
+            );
+            proj.line(
+                &painter,
+                DVec3::ZERO,
+                part.cos_theta * n,
+                egui::Stroke::new(4.0, Color32::from_rgb(255, 140, 30)),
+            );
+            proj.text(
+                &painter,
+                part.dir,
+                &format!("ω, cosθ = {}", number(part.cos_theta)),
+                color,
+            );
+        }
+        if cx.step >= 1 && run.is_some_and(|r| r.estimate.count() == 0) {
+            painter.text(
+                resp.rect.left_top() + egui::vec2(12.0, 12.0),
+                egui::Align2::LEFT_TOP,
+                cx.lang.tr(
+                    "«шаг» берёт одно направление, «пуск» — по нескольку за кадр",
+                    "\"step\" takes one direction, \"run\" a few per frame",
+                ),
+                egui::FontId::proportional(15.0),
+                ui.visuals().weak_text_color(),
+            );
+        }
+        if cx.step >= 3
+            && let Some(r) = run
+        {
+            running_plot(ui, r, cx.lang);
+        }
+    }
+
+    #[allow(clippy::too_many_lines)] // one control after another
+    fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lang = cx.lang;
+        self.run.row(ui, lang, &self.settings);
+        match self.run.run() {
+            Some(Ok(run)) => {
+                let est = run.estimate;
+                ui.label(
+                    egui::RichText::new(format!("N = {} / {}", est.count(), run.tracer.len()))
+                        .monospace(),
+                );
+                let taken = est.count() > 0;
+                let ok = |v: f64| -> steradian::Result<f64> { Ok(v) };
+                if taken {
+                    readout(
+                        ui,
+                        lang.tr("оценка E", "estimate E"),
+                        &ok(est.mean()),
+                        "W/m²",
+                    );
+                }
+                // One sample has no standard error.
+                if est.count() > 1 {
+                    readout(
+                        ui,
+                        lang.tr("ст. ошибка", "std. error"),
+                        &ok(est.std_error()),
+                        "W/m²",
+                    );
+                }
+                readout(ui, lang.tr("точное E", "exact E"), &run.exact, "W/m²");
+                if taken {
+                    let rel = run
+                        .exact
+                        .as_ref()
+                        .map(|e| est.relative_error(*e))
+                        .map_err(Clone::clone);
+                    readout(ui, lang.tr("отн. ошибка", "rel. error"), &rel, "");
+                }
+                if let Some(last) = &run.last
+                    && let Some(p) = last.parts.first()
+                {
+                    ui.separator();
+                    ui.label(lang.tr("последнее направление:", "last direction:"));
+                    readout(ui, "cosθ", &ok(p.cos_theta), "");
+                    readout(ui, "L", &ok(p.radiance), "W/(m²·sr)");
+                    readout(ui, "pdf", &ok(p.pdf), "1/sr");
+                    readout(
+                        ui,
+                        "L cosθ / pdf",
+                        &ok(last.contribution.unwrap_or(0.0)),
+                        "W/m²",
+                    );
+                }
+                if cx.step >= 2 {
+                    hemisphere::legend(
+                        ui,
+                        lang.tr(
+                            "цвет: вклад L cosθ / pdf",
+                            "colour: contribution L cosθ / pdf",
+                        ),
+                        run.exact.as_ref().copied().unwrap_or(1.0),
+                        lang,
+                    );
+                }
+            }
+            Some(Err(e)) => {
+                ui.colored_label(ui.visuals().error_fg_color, e.to_string());
+            }
+            None => {}
+        }
+        ui.separator();
+        let s = &mut self.settings;
+        ui.add(
+            egui::Slider::new(&mut s.tilt_deg, -80.0..=80.0)
+                .text(lang.tr("наклон n, °", "tilt of n, °")),
+        );
+        egui::ComboBox::from_label(lang.tr("источник", "emitter"))
+            .selected_text(s.light.name(lang))
+            .show_ui(ui, |ui| {
+                for l in Light::ALL {
+                    ui.selectable_value(&mut s.light, l, l.name(lang));
+                }
+            });
+        if s.light != Light::None {
+            ui.add(
+                egui::Slider::new(&mut s.light_radiance, 0.0..=5.0)
+                    .text(lang.tr("L источника", "L of the emitter")),
+            );
+        }
+        ui.checkbox(&mut s.sky, lang.tr("небо", "sky"));
+        if s.sky {
+            ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L0"));
+            ui.checkbox(&mut s.sky_cos, lang.tr("L = L0 cosθ", "L = L0 cosθ"));
+        }
+        egui::ComboBox::from_label(lang.tr("оценка", "estimator"))
+            .selected_text(s.kind().name())
+            .show_ui(ui, |ui| {
+                for (i, k) in ESTIMATORS.iter().enumerate() {
+                    ui.selectable_value(&mut s.estimator, i, k.name());
+                }
+            });
+        sampling::run_controls(
+            ui,
+            lang,
+            (&mut s.points, &mut s.samples, &mut s.seed, &mut s.per_frame),
+            64,
+        );
+    }
+
+    fn saved(&mut self) -> Option<&mut dyn Saved> {
+        Some(&mut self.settings)
+    }
+    fn saved_ref(&self) -> Option<&dyn Saved> {
+        Some(&self.settings)
+    }
+    /// Takes samples every frame, as the run button does.
+    fn start_run(&mut self, ctx: &egui::Context) -> bool {
+        self.run.start(ctx, &self.settings);
+        true
+    }
+    /// Step 3 draws the samples.
+    fn run_from_step(&self) -> Option<usize> {
+        Some(2)
+    }
+    fn has_run(&self) -> bool {
+        self.run.run().is_some()
+    }
+}
+
+/// Step 4: the running estimate against N, with the exact E dashed.
+fn running_plot(ui: &mut egui::Ui, r: &Run, lang: crate::i18n::Lang) {
+    use crate::lessons::common::{Key, Mark, with_legend};
+    let exact = r.exact.as_ref().ok().copied();
+    let samples = r.tracer.len() as f64;
+    let (exact_colour, estimate_colour) = (Color32::LIGHT_GREEN, Color32::from_rgb(255, 140, 30));
+    let mut keys = vec![Key::new(
+        lang.tr("оценка", "estimate"),
+        estimate_colour,
+        Mark::Line,
+    )];
+    if exact.is_some() {
+        keys.insert(
+            0,
+            Key::new(lang.tr("точное E", "exact E"), exact_colour, Mark::Dashed),
+        );
+    }
+    with_legend(ui, &keys, |ui| {
+        Plot::new("irradiance_running")
+            .x_axis_label("N")
+            .y_axis_label(lang.tr("оценка E, Вт/м²", "estimate of E, W/m²"))
+            .allow_scroll(false)
+            .include_x(0.0)
+            .include_x(samples)
+            .include_y(0.0)
+            .include_y(2.0 * exact.unwrap_or(1.0))
+            .show(ui, |plot| {
+                if let Some(e) = exact {
+                    plot.line(
+                        Line::new(
+                            lang.tr("точное E", "exact E"),
+                            PlotPoints::from(vec![[0.0, e], [samples, e]]),
+                        )
+                        .color(exact_colour)
+                        .style(egui_plot::LineStyle::dashed_loose()),
+                    );
+                }
+                plot.line(
+                    Line::new(
+                        lang.tr("оценка", "estimate"),
+                        PlotPoints::from(r.history.clone()),
+                    )
+                    .color(estimate_colour),
+                );
+            })
+            .response
+            .rect
+    });
+}

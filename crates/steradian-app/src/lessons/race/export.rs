@@ -1,0 +1,125 @@
+//! The race's exports: the one-line summary printed after a scripted run, the CSV of the
+//! table and of every row, and the PNG of the charts.
+
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::Arc;
+
+#[cfg(not(target_arch = "wasm32"))]
+use eframe::egui;
+use steradian::estimate::{rows, study};
+
+use super::EstimatorRace;
+#[cfg(not(target_arch = "wasm32"))]
+use crate::lessons::common::save_png;
+use crate::lessons::common::{percentile, sorted};
+
+impl EstimatorRace {
+    /// One line on the last race: studies, wall time, frames, frame intervals.
+    #[must_use]
+    pub fn summary(&self) -> String {
+        let v = sorted(&self.frame_secs);
+        let pick = |q: f64| percentile(&v, q).map_or(0.0, |x| x * 1e3);
+        let chart = self.speed_rect.map_or_else(String::new, |r| {
+            let r = r * self.pixels_per_point;
+            format!(
+                "; speed chart {:.0}x{:.0}+{:.0}+{:.0} px",
+                r.width(),
+                r.height(),
+                r.min.x,
+                r.min.y
+            )
+        });
+        format!(
+            "estimator race: done: {} studies, N up to {}, {} runs, wall {:.3} s; {} frames, \
+             frame interval median {:.2} ms p95 {:.2} ms max {:.2} ms{chart}",
+            self.studies.len(),
+            self.config.samples,
+            self.config.runs,
+            self.elapsed_secs().unwrap_or(0.0),
+            v.len(),
+            pick(0.5),
+            pick(0.95),
+            pick(1.0),
+        )
+    }
+
+    /// The table and every row as CSV (floats as the shortest decimal that reads back).
+    #[must_use]
+    pub fn csv(&self) -> String {
+        let reference = self.reference.as_ref().copied().unwrap_or(f64::NAN);
+        let mut s = format!(
+            "# estimator race: reference E = {reference:?} W/m^2, seed {}, runs {}\n",
+            self.config.seed, self.config.runs
+        );
+        let figures: Vec<rows::FiguresRecord> = self
+            .studies
+            .iter()
+            .filter_map(|st| {
+                let ((f, _), last) = (st.figures(reference)?, st.rows.last()?);
+                Some(rows::FiguresRecord::new(
+                    st.spec.estimator.name(),
+                    st.points,
+                    last,
+                    &f,
+                ))
+            })
+            .collect();
+        let table: Vec<rows::StudyRowRecord> = self
+            .studies
+            .iter()
+            .flat_map(|st| {
+                let cum = study::cumulative_seconds(&st.rows);
+                st.rows.iter().zip(cum).map(|(r, t)| {
+                    rows::StudyRowRecord::new(st.spec.estimator.name(), st.points, r, t)
+                })
+            })
+            .collect();
+        let header = "estimator,points,samples,mean,std_error,rmse,variance_per_sample,\
+                      ns_per_sample,efficiency,ms_to_rel_1e-3";
+        s.push_str(&rows::to_csv(&figures, header).unwrap_or_default());
+        s.push('\n');
+        let header = "estimator,points,samples,mean,std_error,rmse,rel_rmse,nonfinite,zero_pdf,\
+                      seconds,cumulative_seconds";
+        s.push_str(&rows::to_csv(&table, header).unwrap_or_default());
+        s
+    }
+
+    pub(super) fn export_csv(&mut self) {
+        let text = self.csv();
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let path = std::path::PathBuf::from(&self.config.export_dir).join("estimator_race.csv");
+            let msg = match std::fs::write(&path, &text) {
+                Ok(()) => format!("saved {}", path.display()),
+                Err(e) => format!("{}: {e}", path.display()),
+            };
+            self.set_message(msg);
+        }
+        self.csv = Some(text);
+    }
+
+    pub(super) fn set_message(&self, msg: String) {
+        if let Ok(mut m) = self.message.lock() {
+            *m = Some(msg);
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    pub(super) fn export_png(&self, ctx: &egui::Context) {
+        let Some(rect) = self.chart_rect else {
+            self.set_message("no chart to save".into());
+            return;
+        };
+        let path = std::path::PathBuf::from(&self.config.export_dir).join("estimator_race.png");
+        let message = Arc::clone(&self.message);
+        let ppp = ctx.pixels_per_point();
+        let ctx2 = ctx.clone();
+        ctx.request_screenshot(move |image| {
+            let msg = save_png(&image.region(&rect, Some(ppp)), &path).unwrap_or_else(|e| e);
+            if let Ok(mut m) = message.lock() {
+                *m = Some(msg);
+            }
+            ctx2.request_repaint();
+        });
+    }
+}
