@@ -5,6 +5,9 @@
 # With --serve, serves web/ on http://127.0.0.1:${PORT:-8080}/ afterwards.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# shellcheck source=scripts/wasm_target.sh
+. scripts/wasm_target.sh
+ensure_wasm_target
 
 want=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/"/, "", $3); print $3; exit }' Cargo.lock)
 have=$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }' || true)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Starts the desktop app under Xvfb (software Vulkan: lavapipe), takes a screenshot of
-# the real X screen with ImageMagick, asserts it is not blank, and exits.
+# the real X screen with ImageMagick while it runs, asserts it is not blank, and checks
+# that the app then exits by itself with status 0 after writing its own PNG.
 # Usage: scripts/desktop_smoke.sh [OUT_DIR]   (default target/ci)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,19 +23,36 @@ cleanup() {
 }
 trap cleanup EXIT
 sleep 1
-DISPLAY=$display XDG_RUNTIME_DIR=$runtime target/debug/steradian-app --fresh --lesson solid_angle \
-  --size 1280x800 >"$out/desktop-app.log" 2>&1 &
+# The app runs a fixed number of frames and exits by itself (status 0 once its own PNG
+# of the window is written); the timeout is only a safety net.
+DISPLAY=$display XDG_RUNTIME_DIR=$runtime timeout 300 target/debug/steradian-app --fresh \
+  --lesson solid_angle --size 1280x800 --screenshot "$out/desktop-app.png" \
+  --exit-after-frames 60 >"$out/desktop-app.log" 2>&1 &
 app=$!
 shot="$out/desktop-window.png"
-for _ in $(seq 1 60); do
-  sleep 1
-  kill -0 "$app" 2>/dev/null || { echo "the app exited early:"; cat "$out/desktop-app.log"; exit 1; }
+colours=0
+for _ in $(seq 1 240); do
+  sleep 0.5
+  kill -0 "$app" 2>/dev/null || break
   DISPLAY=$display /usr/bin/import -window root "$shot" 2>/dev/null || continue
   colours=$(/usr/bin/convert "$shot" -format %k info:)
-  if [ "$colours" -gt 50 ]; then
-    echo "desktop window screenshot: $shot ($colours colours)"
-    exit 0
-  fi
+  [ "$colours" -gt 50 ] && break
 done
-echo "the desktop window stayed blank (last screenshot $shot)"
-exit 1
+rc=0
+wait "$app" || rc=$?
+app=""
+if [ "$rc" -ne 0 ]; then
+  echo "the app exited with status $rc$([ "$rc" -eq 124 ] && echo ' (timed out)'):"
+  cat "$out/desktop-app.log"
+  exit 1
+fi
+if [ "$colours" -le 50 ]; then
+  echo "no non-blank screenshot of the X screen while the app ran (last: $shot)"
+  exit 1
+fi
+own=$(/usr/bin/convert "$out/desktop-app.png" -format %k info:)
+if [ "$own" -le 50 ]; then
+  echo "the app's own PNG is blank ($out/desktop-app.png, $own colours)"
+  exit 1
+fi
+echo "desktop window screenshot: $shot ($colours colours); the app's PNG: $own colours; exit 0"

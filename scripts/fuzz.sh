@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# Bounded fuzzing of the core: runs each cargo-fuzz target of fuzz/ for SECONDS (default
+# Bounded fuzzing of the core: runs each libFuzzer target of fuzz/ for SECONDS (default
 # 60) on a private copy of its committed seed corpus and fails on any crash, leak,
 # timeout or out-of-memory (the input lands in fuzz/artifacts/<target>/). Prints the
-# executions of every target and the time of each phase. Installs the nightly toolchain
-# (minimal profile) and cargo-fuzz (pinned) when they are missing.
+# executions of every target and the time of each phase.
+#
+# The targets are built by cargo itself on the project's pinned stable toolchain, with
+# the coverage instrumentation flags that `cargo fuzz build -O -a -s none` passes
+# (SanitizerCoverage: 8-bit counters, PC table, compare tracing, stack depth; debug
+# assertions on). No sanitizer is needed — the core forbids unsafe code — so neither a
+# nightly toolchain nor cargo-fuzz has to be installed; `cargo +nightly fuzz run` works
+# on the same fuzz/ crate for interactive use.
 #
 #   scripts/fuzz.sh [SECONDS [TARGET...]]   # e.g. scripts/fuzz.sh 45 geometry scene_parser
 #
@@ -13,28 +19,21 @@ cd "$(dirname "$0")/.."
 secs=${1:-60}
 shift || true
 only=("$@")
-cargo_fuzz_version=0.13.2
 t0=$SECONDS
 phase() { echo "== fuzz [$((SECONDS - t0)) s] $*"; }
 
-command -v rustup >/dev/null || { echo "rustup is required" >&2; exit 2; }
-phase "nightly toolchain"
-if ! rustup toolchain list | grep -q '^nightly'; then
-  rustup toolchain install nightly --profile minimal
-fi
-rustup run nightly rustc --version
-phase "cargo-fuzz $cargo_fuzz_version"
-have=$(cargo fuzz --version 2>/dev/null | awk '{ print $2 }' || true)
-if [ "$have" != "$cargo_fuzz_version" ]; then
-  # A debug build of the driver: it only spawns cargo and libFuzzer, and it builds in
-  # about half the time of a release one.
-  cargo install --debug cargo-fuzz --version "$cargo_fuzz_version" --locked
-fi
+host=$(rustc -vV | awk '/^host:/ { print $2 }')
 cd fuzz
 phase "build (release with debug assertions, libFuzzer, no sanitizer: the core forbids unsafe code)"
-cargo +nightly fuzz build -O -a -s none
+# --target keeps the flags off build scripts and proc macros, as cargo-fuzz does.
+RUSTFLAGS="-Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4 \
+-Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table \
+-Cllvm-args=-sanitizer-coverage-trace-compares -Cllvm-args=-sanitizer-coverage-stack-depth \
+--cfg fuzzing -Cdebug-assertions -Coverflow-checks" \
+  cargo build --release --locked --bins --target "$host"
+bin_dir="${CARGO_TARGET_DIR:-target}/$host/release"
 status=0
-targets=$(cargo +nightly fuzz list)
+targets=$(awk -F'"' '/^\[\[bin\]\]/ { getline; print $2 }' Cargo.toml)
 [ "${#only[@]}" -gt 0 ] && targets="${only[*]}"
 for target in $targets; do
   mkdir -p "corpus/$target" "artifacts/$target"
@@ -44,7 +43,7 @@ for target in $targets; do
   cp -r "corpus/$target/." "$work/"
   phase "run $target for $secs s"
   set +e
-  cargo +nightly fuzz run -O -a -s none "$target" "$work" -- \
+  "$bin_dir/$target" "$work" \
     -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="artifacts/$target/" >"$log" 2>&1
   rc=$?

@@ -31,21 +31,14 @@ for id in "${lessons[@]}"; do
   case $id in
     irradiance | rectangle_light | failures) extra=(--run --exit-after-frames 90) ;;
   esac
-  DISPLAY=$display XDG_RUNTIME_DIR=$runtime "$bin" --fresh --lesson "$id" \
-    --screenshot "$png" "${extra[@]}" --size 1280x800 >/dev/null 2>&1 &
-  app=$!
-  # The app exits by itself after the capture; under Xvfb + lavapipe the driver's
-  # teardown can stall, so stop it once the PNG is there.
-  for _ in $(seq 1 240); do
-    [ -s "$png" ] && break
-    kill -0 "$app" 2>/dev/null || break
-    sleep 0.5
-  done
-  sleep 0.5
-  kill "$app" 2>/dev/null || true
-  wait "$app" 2>/dev/null || true
-  if [ ! -s "$png" ]; then
-    echo "FAIL $id: no screenshot"
+  # The app exits by itself once the PNG is written (status 0) or cannot be (status 1,
+  # one line on stderr); the timeout is only a safety net.
+  log="$runtime/$id.log"
+  rc=0
+  DISPLAY=$display XDG_RUNTIME_DIR=$runtime timeout 300 "$bin" --fresh --lesson "$id" \
+    --screenshot "$png" "${extra[@]}" --size 1280x800 >"$log" 2>&1 || rc=$?
+  if [ "$rc" -ne 0 ] || [ ! -s "$png" ]; then
+    echo "FAIL $id: exit status $rc$([ "$rc" -eq 124 ] && echo ' (timed out)'): $(tail -n 1 "$log")"
     status=1
     continue
   fi

@@ -263,7 +263,11 @@ test("the race runs in time slices without freezing the page", { timeout: 180_00
       await page.waitForTimeout(250);
     }
     assert.ok(first.nonBackground > 0.02, `the race lesson stayed blank\n${logs.join("\n")}`);
-    // While the race runs, the page keeps answering: animation frames keep coming.
+    // While the race runs, the page keeps answering: animation frames keep coming, and no
+    // frame's own work (the app's ui pass: the race's time slice and the layout) waits on
+    // the computation. The browser's drawing is left out of the work figure: SwiftShader
+    // draws a 1280×800 frame of any lesson in 0.3–0.7 s on two cores, race or not.
+    await page.evaluate(() => window.steradian.frame_work_reset());
     const gaps = await page.evaluate(() => new Promise((done) => {
       const t = [];
       const tick = (now) => {
@@ -273,19 +277,22 @@ test("the race runs in time slices without freezing the page", { timeout: 180_00
       };
       requestAnimationFrame(tick);
     }));
+    const work = JSON.parse(await page.evaluate(() => window.steradian.frame_work_json()));
     gaps.sort((a, b) => a - b);
     const median = gaps[Math.floor(gaps.length / 2)];
     const max = gaps[gaps.length - 1];
-    console.log(`race running: ${gaps.length} animation frames in 4 s, median gap ${median.toFixed(1)} ms, max ${max.toFixed(1)} ms`);
+    console.log(`race running: ${gaps.length} animation frames in 4 s, median gap ${median.toFixed(1)} ms, max ${max.toFixed(1)} ms; ` +
+      `the app's own work: ${work.frames} frames, longest ${work.max_ms.toFixed(1)} ms`);
     await page.screenshot({ path: path.join(out, "web-race.png") });
     const later = await canvasStats(page);
     let changed = 0;
     for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== later.pixels[i]) changed++;
     assert.ok(changed > 0, "the race's charts did not change while it ran");
-    // No frame may wait on the whole computation: a 12-study race of 10^6 samples takes
-    // minutes in wasm, each slice is 8 ms. SwiftShader draws slowly, so the bound is loose.
-    assert.ok(gaps.length >= 8, `only ${gaps.length} frames in 4 s: the page froze\n${logs.join("\n")}`);
-    assert.ok(max < 1500, `a frame took ${max} ms: the page froze`);
+    // A 12-study race of 10^6 samples takes minutes in wasm; each slice is 8 ms. A frame
+    // that waited on the race would show seconds of work, and a frozen page no frames.
+    assert.ok(work.frames >= 3, `only ${work.frames} app frames in 4 s: the page froze\n${logs.join("\n")}`);
+    assert.ok(work.max_ms < 250, `a frame's own work took ${work.max_ms} ms: it waited on the race`);
+    assert.ok(max < 4000, `no animation frame for ${max} ms: the page froze`);
     assert.deepEqual(logs, [], "no page errors");
   } finally {
     await browser.close();
