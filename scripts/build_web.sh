@@ -8,6 +8,10 @@ cd "$(dirname "$0")/.."
 # shellcheck source=scripts/wasm_target.sh
 . scripts/wasm_target.sh
 ensure_wasm_target
+# The same clippy-driver wrapper as scripts/check.sh, so that its build is reused.
+# shellcheck source=scripts/lint_env.sh
+. scripts/lint_env.sh
+use_clippy_driver
 
 want=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/"/, "", $3); print $3; exit }' Cargo.lock)
 have=$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }' || true)

@@ -6,6 +6,9 @@ cd "$(dirname "$0")/.."
 # shellcheck source=scripts/wasm_target.sh
 . scripts/wasm_target.sh
 ensure_wasm_target
+# shellcheck source=scripts/lint_env.sh
+. scripts/lint_env.sh
+use_clippy_driver
 
 # Property tests draw from a fixed seed so that a run is reproducible.
 export PROPTEST_RNG_SEED=${PROPTEST_RNG_SEED:-20261213}
@@ -14,18 +17,26 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 
 t0=$SECONDS
-echo "== cargo fmt --check"
+lap() { echo "== [$((SECONDS - t0)) s] $*"; }
+lap "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy (native, -D warnings)"
-cargo clippy --workspace --all-targets --locked -- -D warnings
-echo "== cargo clippy (wasm32: the core without threads, the web app)"
+# Every build below runs clippy-driver -D warnings on the workspace's crates
+# (scripts/lint_env.sh): the lints of `cargo clippy --workspace --all-targets`, in the
+# builds the tests then run.
+lap "clippy + build, native: lib, bins, tests and examples, then the benches (-D warnings)"
+# The default targets of `cargo test` (examples built as programs, as `cargo clippy`
+# checks them; `--all-targets` would build them as test harnesses), then the benches.
+cargo test --workspace --locked --no-run
+cargo test --workspace --locked --benches --no-run
+lap "clippy, wasm32: the core without threads"
 cargo clippy --locked -p steradian --no-default-features --lib --target wasm32-unknown-unknown -- -D warnings
-cargo clippy --locked -p steradian-app --lib --target wasm32-unknown-unknown -- -D warnings
-echo "== cargo doc (-D warnings)"
-RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --workspace --locked
-echo "== cargo test (the core without default features: the web build's path)"
+lap "clippy + release build, wasm32: the web app (scripts/build_web.sh then finds it built)"
+cargo build --release --locked --lib -p steradian-app --target wasm32-unknown-unknown
+lap "cargo doc of the core and the CLI (-D warnings)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p steradian -p steradian-cli --locked
+lap "cargo test (the core without default features: the web build's path)"
 cargo test --locked -p steradian --no-default-features --lib
-echo "== cargo test --workspace (unit, integration, doc tests)"
+lap "cargo test --workspace (unit, integration, doc tests)"
 # Tests that skip (no GPU adapter, no Xvfb; never with CI=true) pass as far as cargo
 # knows: each appends one line to this file, and the summary counts them as skipped.
 skips="$log.skips"

@@ -7,6 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-target/ci}
 mkdir -p "$out"
+# The same clippy-driver wrapper as scripts/check.sh, so that its build is reused.
+# shellcheck source=scripts/lint_env.sh
+. scripts/lint_env.sh
+use_clippy_driver
 # `cargo test --workspace` builds the app's binary for its integration tests, with the
 # same features and profile: after scripts/check.sh this is a no-op, and a separate
 # `cargo build` would rebuild much of the dependency tree with other features.
