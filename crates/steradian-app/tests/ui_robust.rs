@@ -110,3 +110,63 @@ fn good_scene_is_applied_like_a_preset() {
         "the status line says the scene was loaded"
     );
 }
+
+/// "Load scene" from a file goes through the core's bounded read: a FIFO, `/dev/zero`, a
+/// folder and a file over the cap are refused at once with the core's one line (no frame
+/// waits on them, nothing past the cap is read), and no lesson changes; a good file loads.
+#[cfg(unix)]
+#[test]
+fn scene_files_that_block_or_are_huge_are_refused_at_once() {
+    let Some(mut h) = harness("scene_file_limits", "solid_angle") else {
+        return;
+    };
+    let dir = std::env::temp_dir().join(format!("steradian-scene-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temporary folder");
+    let fifo = dir.join("scene.fifo");
+    let _ = std::fs::remove_file(&fifo);
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .expect("mkfifo runs");
+    assert!(made.success(), "mkfifo made the FIFO");
+    let huge = dir.join("huge.toml");
+    let cap = steradian::scene::MAX_SCENE_BYTES;
+    // A valid comment line repeated past the cap: only the size can refuse it.
+    let line = "# padding\n";
+    let copies = usize::try_from(cap).expect("cap fits") / line.len() + 1;
+    std::fs::write(&huge, line.repeat(copies)).expect("huge file");
+    let before = lesson_scene(&h);
+    let refused = [
+        fifo.display().to_string(),
+        "/dev/zero".to_owned(),
+        dir.display().to_string(),
+        huge.display().to_string(),
+    ];
+    for path in &refused {
+        let started = std::time::Instant::now();
+        assert!(!h.state_mut().load_scene_file(path), "{path} is refused");
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(5),
+            "{path}: refused at once, not after reading it"
+        );
+        let want = Scene::from_path(path)
+            .expect_err("the core refuses it")
+            .to_string();
+        assert!(want.starts_with(path.as_str()), "names the path: {want}");
+        assert!(!want.contains('\n'), "one line: {want:?}");
+        h.run();
+        assert!(
+            h.query_all_by_label(&want).next().is_some(),
+            "the status line shows {want:?}"
+        );
+        assert_eq!(lesson_scene(&h), before, "the lesson's scene is unchanged");
+    }
+    let good = dir.join("good.toml");
+    std::fs::write(&good, DISK.replace("RADIUS", "0.5").replace("EXTRA", "")).expect("file");
+    assert!(
+        h.state_mut().load_scene_file(&good.display().to_string()),
+        "a good file loads"
+    );
+    assert_ne!(lesson_scene(&h), before, "and changes the lesson's scene");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -50,8 +50,22 @@ impl SteradianApp {
     /// (e.g. `emitter[0].radius: must be finite (got NaN)`) and no lesson changes.
     /// Returns whether a lesson took the scene.
     pub fn load_scene_text(&mut self, text: &str) -> bool {
+        self.apply_loaded_scene(crate::presets::parse(text))
+    }
+
+    /// "Load scene (TOML)" from a file (desktop): reads `path` through the core's
+    /// [`steradian::scene::Scene::from_path`], with its checks (a regular file of at most
+    /// [`steradian::scene::MAX_SCENE_BYTES`], UTF-8; a FIFO or `/dev/zero` is refused
+    /// before it is opened, so the frame never blocks on it); a refused file leaves the
+    /// core's one line `PATH: <reason>` in the status line and no lesson changes.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn load_scene_file(&mut self, path: &str) -> bool {
+        self.apply_loaded_scene(steradian::scene::Scene::from_path(path))
+    }
+
+    fn apply_loaded_scene(&mut self, scene: steradian::Result<steradian::scene::Scene>) -> bool {
         let lang = self.settings.lang;
-        match crate::presets::parse(text) {
+        match scene {
             Ok(scene) => {
                 let used = self.apply_to_lessons("", &scene);
                 self.messages.push(if used {
@@ -67,19 +81,6 @@ impl SteradianApp {
             }
             Err(e) => {
                 self.messages.push(e.to_string());
-                false
-            }
-        }
-    }
-
-    /// "Load scene (TOML)" from a file (desktop): reads `path` and loads its text; an
-    /// unreadable file leaves `path: <reason>` in the status line.
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn load_scene_file(&mut self, path: &str) -> bool {
-        match std::fs::read_to_string(path) {
-            Ok(text) => self.load_scene_text(&text),
-            Err(e) => {
-                self.messages.push(format!("{path}: {e}"));
                 false
             }
         }
