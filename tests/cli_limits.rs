@@ -392,3 +392,97 @@ fn the_scripts_install_a_missing_wasm_target() {
         );
     }
 }
+
+/// On a terminal (a pseudo-terminal from util-linux `script`) a study draws its progress
+/// bar with the ETA on stderr; through a pipe nothing of it appears.
+#[cfg(unix)]
+#[test]
+fn a_study_draws_its_progress_bar_on_a_terminal_only() {
+    let s = square();
+    let bin = env!("CARGO_BIN_EXE_steradian");
+    let args = [
+        "converge",
+        s.as_str(),
+        "--estimator",
+        "area",
+        "--samples",
+        "65536",
+        "--runs",
+        "4",
+    ];
+    let piped = within(60, args);
+    assert_eq!(piped.code, Some(0), "the study runs: {piped:?}");
+    assert!(
+        !piped.stderr.contains("ETA"),
+        "no bar through a pipe: {:?}",
+        piped.stderr
+    );
+    // `script -qefc CMD /dev/null`: CMD on a new pseudo-terminal, its output on our stdout.
+    let quoted: Vec<String> = std::iter::once(bin)
+        .chain(args)
+        .map(|a| format!("'{a}'"))
+        .collect();
+    let out = Command::new("script")
+        .args(["-qefc", &quoted.join(" "), "/dev/null"])
+        .stdin(Stdio::null())
+        .output()
+        .expect("util-linux script runs");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "the study on a terminal: {text}");
+    assert!(
+        text.contains("ETA") && text.contains('%'),
+        "the bar with its ETA is drawn on the terminal: {text:?}"
+    );
+}
+
+/// Ctrl-C (SIGINT, at its default disposition: `env --default-signal=INT`, since a
+/// background job inherits it ignored) ends a study of minutes at once, as for any Unix
+/// tool: no handler keeps it running.
+#[cfg(unix)]
+#[test]
+fn ctrl_c_ends_a_long_study_at_once() {
+    use std::os::unix::process::ExitStatusExt as _;
+    let s = square();
+    let mut child = Command::new("env")
+        .args(["--default-signal=INT", env!("CARGO_BIN_EXE_steradian")])
+        .args([
+            "converge",
+            s.as_str(),
+            "--estimator",
+            "uniform-hemisphere",
+            "--samples",
+            "4294967296",
+            "--runs",
+            "1",
+            "--threads",
+            "1",
+        ])
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("the binary starts");
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "a study of 2^32 samples is still running after 0.5 s"
+    );
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success(), "SIGINT sent");
+    let start = Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > Duration::from_secs(10) {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("still running 10 s after Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(status.signal(), Some(2), "ended by SIGINT: {status:?}");
+}
