@@ -30,6 +30,18 @@
 //! # Ok::<(), steradian::Error>(())
 //! ```
 //!
+//! The shapes, [`Receiver`], [`Scene`] and the vectors are also at the crate root:
+//!
+//! ```
+//! use steradian::{DVec3, Receiver, Rectangle, Scene};
+//! let lamp = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::Y, DVec3::X])?;
+//! let scene = Scene::one_lamp(Receiver::new(DVec3::ZERO, DVec3::Z)?, lamp, 1.0, false)?;
+//! // Four corner rectangles 0.5 × 0.5 at h = 1 (X = Y = 0.5): E = 4 s atan s, s = X/√(1 + X²).
+//! let s = 0.5 / 1.25f64.sqrt();
+//! assert!((scene.evaluate()?.irradiance - 4.0 * s * s.atan()).abs() < 1e-14);
+//! # Ok::<(), steradian::Error>(())
+//! ```
+//!
 //! **Checking your own estimator** (uniform points on the lamp's area): sample by sample
 //! against the library's estimator of the same kind, and its mean against the exact E.
 //!
@@ -137,9 +149,10 @@
 //! work per call, so that the app never blocks a frame: [`estimate::runs`]
 //! ([`ConvergeJob`](estimate::runs::ConvergeJob), [`Work`](estimate::runs::Work)),
 //! [`estimate::study`] (including `study::figures`), [`estimate::trace`]
-//! ([`Tracer`](estimate::trace::Tracer)) and the failure gallery's jobs in
-//! [`estimate::gallery`]. A course's tests rarely need them: [`check::converge_mine`]
-//! runs a whole study in one call.
+//! ([`Tracer`](estimate::trace::Tracer)). [`estimate::gallery`] holds only the numbers
+//! behind the textbook failures (the cases, their order and labels are the app's). A
+//! course's tests rarely need them: [`check::converge_mine`] runs a whole study in one
+//! call.
 //!
 //! ## Same bits natively and in the browser
 //! Every transcendental function goes through [`math::Portable`] (the `libm` crate), so a
@@ -200,3 +213,6 @@ pub use error::{Error, Result};
 pub use glam;
 pub use glam::{DVec2, DVec3};
 pub use iterate::PointIter;
+// The shapes, the receiver and the scene at the crate root too (crate page, Quick start).
+pub use geometry::{Disk, Polygon, Receiver, Rectangle, Shape, Sphere, Triangle};
+pub use scene::Scene;
