@@ -184,3 +184,54 @@ fn unoccluded_parts_are_the_old_sum_of_parts() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The direction quadrature rules see only the nearest surface too: on every occlusion
+/// case, with 2²⁰ nodes over the hemisphere, the midpoint and Gauss rules land within
+/// 1 % of the oracle's value with visibility (an integrand with edges converges slowly,
+/// so the bound is loose), and where hiding changes the total by more than 3 %, they are
+/// nearer the oracle's value than the sum of the parts.
+#[test]
+fn quadrature_rules_see_the_nearest_surface_on_the_occlusion_cases() {
+    use steradian::estimate::estimators::{EstimatorKind, build_quadrature};
+    use steradian::estimate::runs::Work;
+    let mut failures = Vec::new();
+    for case in cases() {
+        let id = case["id"].as_str().unwrap();
+        let text = case["inputs"]["scene_toml"].as_str().unwrap();
+        let scene = Scene::from_toml_str(text).unwrap();
+        let want = case["value"].as_f64().unwrap();
+        let parts: f64 = case["per_emitter"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|pe| pe["unoccluded_irradiance"].as_f64().unwrap())
+            .sum::<f64>()
+            + case["sky_unoccluded_irradiance"].as_f64().unwrap_or(0.0);
+        for kind in [
+            EstimatorKind::QuadratureMidpoint,
+            EstimatorKind::QuadratureGauss,
+        ] {
+            let Ok(Work::Deterministic(rule)) = build_quadrature(kind, &scene) else {
+                failures.push(format!("{id} {}: no rule", kind.name()));
+                continue;
+            };
+            let (got, nodes) = rule(1 << 20);
+            let e = err(got, want, want);
+            if e > 1e-2 || nodes < 1 << 19 {
+                failures.push(format!(
+                    "{id} {}: {got} with {nodes} nodes, oracle {want} (err {e:.2e})",
+                    kind.name()
+                ));
+            }
+            if (parts - want).abs() > 0.03 * want.abs()
+                && (got - want).abs() >= (parts - want).abs()
+            {
+                failures.push(format!(
+                    "{id} {}: {got} is no nearer {want} than the sum of parts {parts}",
+                    kind.name()
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

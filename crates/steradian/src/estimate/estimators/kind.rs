@@ -94,10 +94,10 @@ impl EstimatorKind {
                 "uniform directions in each emitter's solid angle (spherical triangle/rectangle/polygon, cone) with a shadow ray; sky by cosine (cap: cone + cosine, MIS)"
             }
             Self::SphericalTriangleArvo => {
-                "Arvo 1995 spherical-triangle sampling (polygons fanned into triangles by solid angle); sky by cosine"
+                "Arvo 1995 spherical-triangle sampling (polygons fanned into triangles by solid angle) with a shadow ray; sky by cosine (cap: cone + cosine, MIS)"
             }
             Self::ProjectedSolidAngle => {
-                "directions with pdf proportional to cos(theta) over each polygon (Peters 2021): near zero variance"
+                "directions with pdf proportional to cos(theta) over each polygon (Peters 2021) with a shadow ray: near zero variance when nothing is in the way; sky by cosine (cap: cone + cosine, MIS)"
             }
             Self::Mis => {
                 "one cosine and one solid-angle sample per emitter (and a cone sample of a cap sky), combined by the balance heuristic"
