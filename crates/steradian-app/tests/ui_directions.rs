@@ -262,7 +262,7 @@ fn assert_rectangle_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
     for kind in s.kinds() {
         let t = Tracer::new(&scene, kind, s.point_set(), s.seed, 0, s.samples).expect("tracer");
         let est = core_estimate(&t, k);
-        let name = kind.name();
+        let name = steradian_app::i18n::method_name(kind, steradian_app::i18n::Lang::Ru);
         assert_label(h, &format!("{name}: N = {k}"));
         assert_label(
             h,

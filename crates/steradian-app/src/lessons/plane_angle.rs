@@ -248,21 +248,27 @@ impl Lesson for PlaneAngle {
         let lang = cx.lang;
         let sub = self.subtended();
         let covered = sub.as_ref().map(|s| s.covered).map_err(Clone::clone);
-        readout(ui, "θ", &covered, "rad");
-        readout(ui, "θ", &covered.clone().map(f64::to_degrees), "°");
-        readout(
-            ui,
-            lang.tr("сумма со знаком", "signed sum"),
-            &sub.as_ref().map(|s| s.winding).map_err(Clone::clone),
-            "rad",
-        );
-        ui.separator();
+        // Each readout appears with the step that explains it: θ with the projection onto
+        // the unit circle (step 3), s/r with the arc of radius r (step 4).
+        if cx.step >= 2 {
+            readout(ui, "θ", &covered, "rad");
+            readout(ui, "θ", &covered.clone().map(f64::to_degrees), "°");
+            readout(
+                ui,
+                lang.tr("сумма со знаком", "signed sum"),
+                &sub.as_ref().map(|s| s.winding).map_err(Clone::clone),
+                "rad",
+            );
+            ui.separator();
+        }
         ui.label(lang.tr("Дуга радиуса r", "Arc of radius r"));
         ui.add(egui::Slider::new(&mut self.r, 0.1..=3.0).text("r"));
         ui.add(egui::Slider::new(&mut self.s, 0.0..=12.0).text("s"));
-        let theta = self.arc_theta();
-        readout(ui, "s/r", &theta, "rad");
-        readout(ui, "s/r", &theta.clone().map(f64::to_degrees), "°");
+        if cx.step >= 3 {
+            let theta = self.arc_theta();
+            readout(ui, "s/r", &theta, "rad");
+            readout(ui, "s/r", &theta.clone().map(f64::to_degrees), "°");
+        }
         ui.separator();
         ui.label(lang.tr("Точка P", "Point P"));
         ui.horizontal(|ui| {

@@ -173,10 +173,10 @@ pub fn run_controls(
     max_per_frame: u32,
 ) {
     egui::ComboBox::from_label(lang.tr("точки", "points"))
-        .selected_text(point_set(*points).name())
+        .selected_text(crate::i18n::points_name(point_set(*points), lang))
         .show_ui(ui, |ui| {
             for (i, p) in POINTS.iter().enumerate() {
-                ui.selectable_value(points, i, p.name());
+                ui.selectable_value(points, i, crate::i18n::points_name(*p, lang));
             }
         });
     if POINTS.get(*points) == Some(&PointSet::Jittered) {

@@ -101,6 +101,26 @@ pub const INFO: LessonInfo = LessonInfo {
 /// surface, few enough (and small) that the projection stays visible through them.
 const DEMO_POINTS: usize = 1500;
 
+/// The exact method the core uses for `shape` (as [`solid_angle::method`] names it), in
+/// words.
+fn method_name(shape: &steradian::geometry::Shape, lang: crate::i18n::Lang) -> &'static str {
+    use steradian::geometry::Shape;
+    match shape {
+        Shape::Triangle(_) | Shape::Polygon(_) | Shape::Rectangle(_) => lang.tr(
+            "формула ван Остерома — Страки (веер треугольников)",
+            "Van Oosterom–Strackee formula (a fan of triangles)",
+        ),
+        Shape::Disk(_) => lang.tr(
+            "эллиптическая форма Пакстона (Карлсон), вдали ряд Лежандра",
+            "Paxton's elliptic form (Carlson), far away a Legendre series",
+        ),
+        Shape::Sphere(_) => lang.tr(
+            "сферический сегмент 2π(1 − cos α)",
+            "spherical cap 2π(1 − cos α)",
+        ),
+    }
+}
+
 impl Lesson for SolidAngle {
     fn info(&self) -> &'static LessonInfo {
         &INFO
@@ -172,21 +192,25 @@ impl Lesson for SolidAngle {
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let lang = cx.lang;
         let omega = self.omega();
-        readout(ui, "ω", &omega, "sr");
-        readout(
-            ui,
-            "ω/4π",
-            &omega.clone().map(solid_angle::fraction_of_sphere),
-            "",
-        );
-        if let Ok(shape) = self.shape() {
-            ui.label(format!(
-                "{}: {}",
-                lang.tr("метод", "method"),
-                solid_angle::method(&shape)
-            ));
+        // Each readout appears with the step that explains it: ω with the projection onto
+        // the unit sphere (step 3), S and S/r² with the sphere of radius r (step 4).
+        if cx.step >= 2 {
+            readout(ui, "ω", &omega, "sr");
+            readout(
+                ui,
+                "ω/4π",
+                &omega.clone().map(solid_angle::fraction_of_sphere),
+                "",
+            );
+            if let Ok(shape) = self.shape() {
+                ui.label(format!(
+                    "{}: {}",
+                    lang.tr("метод", "method"),
+                    method_name(&shape, lang)
+                ));
+            }
+            ui.separator();
         }
-        ui.separator();
         ui.add(
             egui::Slider::new(&mut self.r, 0.2..=3.0)
                 .text(lang.tr("радиус сферы r", "sphere radius r")),
@@ -194,13 +218,15 @@ impl Lesson for SolidAngle {
         let s = omega
             .clone()
             .and_then(|w| steradian::solid_angle::area_on_sphere(w, self.r));
-        readout(ui, "S", &s, "");
-        readout(
-            ui,
-            "S/r²",
-            &s.and_then(|s| steradian::solid_angle::from_area_on_sphere(s, self.r)),
-            "sr",
-        );
+        if cx.step >= 3 {
+            readout(ui, "S", &s, "");
+            readout(
+                ui,
+                "S/r²",
+                &s.and_then(|s| steradian::solid_angle::from_area_on_sphere(s, self.r)),
+                "sr",
+            );
+        }
         ui.separator();
         if self.emitter.ui(ui, lang) {
             self.preset = None;

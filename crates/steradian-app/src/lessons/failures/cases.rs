@@ -234,7 +234,7 @@ pub fn case_axes(case: Case, lang: Lang) -> (&'static str, &'static str) {
                 "высота центра источника z",
                 "height of the light's centre z",
             ),
-            "E, W/m²",
+            lang.tr("E, Вт/м²", "E, W/m²"),
         ),
         Case::SmallPatch => (
             lang.tr("расстояние r (s = 1)", "distance r (s = 1)"),

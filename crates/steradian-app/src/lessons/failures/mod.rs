@@ -267,10 +267,11 @@ pub const INFO: LessonInfo = LessonInfo {
     formula: "E = ∫_Ω L cosθ dω",
     text: Tr::new(
         "Выберите случай: кривая ломающегося метода — оранжевая, надёжного — зелёная. \
-             Все кривые считает ядро; тяжёлые расчёты идут по кадрам, с индикатором.",
+             Все кривые считает ядро; долгий расчёт не останавливает картинку, его ход \
+             показан.",
         "Pick a case: the failing method's curve is orange, the robust one's green. \
-             The core computes every curve; heavy work runs a slice per frame, with \
-             progress shown.",
+             The core computes every curve; a long computation never stops the picture, \
+             and its progress is shown.",
     ),
     steps: &[
         Tr::new("Метод, который ломается", "The method that fails"),

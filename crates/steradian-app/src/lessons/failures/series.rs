@@ -33,13 +33,16 @@ pub enum SeriesId {
 }
 
 impl SeriesId {
-    /// The curve's name in the interface language (estimator names stay as the command
-    /// line spells them).
+    /// The curve's name in the interface language (estimators by their translated
+    /// names, `i18n::method_name`).
     #[must_use]
     pub fn label(self, lang: Lang) -> &'static str {
         match self {
-            Self::Estimator(k) => k.name(),
-            Self::SolidAngleJittered => lang.tr("solid-angle, jittered", "solid-angle, jittered"),
+            Self::Estimator(k) => crate::i18n::method_name(k, lang),
+            Self::SolidAngleJittered => lang.tr(
+                "по телесному углу, со сдвигом в ячейке",
+                "solid angle, jittered",
+            ),
             Self::LambertUnclipped => lang.tr("Ламберт без отсечения", "Lambert, unclipped"),
             Self::Clipped => lang.tr("с отсечением по горизонту", "clipped at the horizon"),
             Self::SmallPatchForm => "dA cosθ / r²",

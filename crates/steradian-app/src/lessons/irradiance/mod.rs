@@ -353,10 +353,10 @@ impl Lesson for Irradiance {
             ui.checkbox(&mut s.sky_cos, lang.tr("L = L0 cosθ", "L = L0 cosθ"));
         }
         egui::ComboBox::from_label(lang.tr("оценка", "estimator"))
-            .selected_text(s.kind().name())
+            .selected_text(crate::i18n::method_name(s.kind(), lang))
             .show_ui(ui, |ui| {
                 for (i, k) in ESTIMATORS.iter().enumerate() {
-                    ui.selectable_value(&mut s.estimator, i, k.name());
+                    ui.selectable_value(&mut s.estimator, i, crate::i18n::method_name(*k, lang));
                 }
             });
         sampling::run_controls(

@@ -73,18 +73,7 @@ const COLORS: [Color32; 4] = [
 ];
 
 fn panel_name(i: usize, kind: EstimatorKind, lang: Lang) -> String {
-    let what = match i {
-        0 => lang.tr("1. полусфера", "1. hemisphere"),
-        1 => lang.tr("2. площадь", "2. area"),
-        2 => lang.tr("3. телесный угол", "3. solid angle"),
-        _ => lang.tr("4. проекц. телесный угол", "4. projected solid angle"),
-    };
-    let method = crate::i18n::method_name(kind, lang);
-    if what.ends_with(method) {
-        what.to_owned()
-    } else {
-        format!("{what}: {method}")
-    }
+    format!("{}. {}", i + 1, crate::i18n::method_name(kind, lang))
 }
 
 impl Run {
@@ -304,7 +293,7 @@ impl Lesson for RectangleLight {
                     ui.label(
                         egui::RichText::new(format!(
                             "{}: {}",
-                            kinds[i].name(),
+                            crate::i18n::method_name(kinds[i], cx.lang),
                             cx.lang.tr(
                                 "ошибка равна 0 в пределах округления — на логарифмической оси не видна",
                                 "error 0 to rounding: not drawn on the log axis",
@@ -315,7 +304,10 @@ impl Lesson for RectangleLight {
                 }
             }
             let keys: Vec<Key> = (0..run.methods.len())
-                .map(|i| Key::new(kinds[i].name(), COLORS[i], common::Mark::Line))
+                .map(|i| {
+                    let name = crate::i18n::method_name(kinds[i], cx.lang);
+                    Key::new(name, COLORS[i], common::Mark::Line)
+                })
                 .collect();
             with_legend(ui, &keys, |ui| {
                 Plot::new("rectangle_light_convergence")
@@ -329,8 +321,11 @@ impl Lesson for RectangleLight {
                     .show(ui, |plot| {
                         for (i, m) in run.methods.iter().enumerate() {
                             plot.line(
-                                Line::new(kinds[i].name(), PlotPoints::from(m.history.clone()))
-                                    .color(COLORS[i]),
+                                Line::new(
+                                    crate::i18n::method_name(kinds[i], cx.lang),
+                                    PlotPoints::from(m.history.clone()),
+                                )
+                                .color(COLORS[i]),
                             );
                         }
                     })
@@ -355,7 +350,7 @@ impl Lesson for RectangleLight {
                     continue;
                 }
                 let est = m.estimate;
-                let name = kinds[i].name();
+                let name = crate::i18n::method_name(kinds[i], lang);
                 ui.label(egui::RichText::new(format!("{name}: N = {}", est.count())).monospace());
                 if est.count() == 0 {
                     continue;

@@ -2,7 +2,7 @@
 //! grid, each cell (sides h = dθ, w = sinθ dφ, so dω = sinθ dθ dφ) coloured by its
 //! contribution L₀ cosθ sinθ dθ dφ; the Riemann sum against π L₀, and its error as the grid
 //! refines, with and without sinθ, against Gauss–Legendre. All numbers from the core
-//! (`steradian::estimate::gallery`).
+//! (`steradian::estimate::quadrature`: the (θ, φ) cell sums and Gauss–Legendre).
 
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -14,7 +14,7 @@ mod plots;
 
 use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::format::{field, readout};
-use crate::i18n::Tr;
+use crate::i18n::{Lang, Tr};
 
 /// The largest n_θ of the convergence plot.
 pub const PLOT_MAX_N_THETA: usize = 256;
@@ -79,6 +79,7 @@ fn draw_legend(
     max: f64,
     text: Color32,
     forget_sin: bool,
+    lang: Lang,
 ) {
     let font = egui::FontId::proportional(14.0);
     let x0 = rect.right() - legend_w + 10.0;
@@ -96,11 +97,15 @@ fn draw_legend(
     painter.text(
         Pos2::new(x0, y0 - 26.0),
         egui::Align2::LEFT_BOTTOM,
-        if forget_sin {
-            "L0 cosθ dθ dφ, W/m²"
-        } else {
-            "L0 cosθ sinθ dθ dφ, W/m²"
-        },
+        format!(
+            "{}, {}",
+            if forget_sin {
+                "L0 cosθ dθ dφ"
+            } else {
+                "L0 cosθ sinθ dθ dφ"
+            },
+            lang.unit("W/m²")
+        ),
         egui::FontId::proportional(11.0),
         text,
     );
@@ -270,6 +275,7 @@ impl ThetaPhi {
                 max,
                 ui.visuals().strong_text_color(),
                 self.forget_sin,
+                cx.lang,
             );
         }
     }
@@ -283,8 +289,8 @@ pub const INFO: LessonInfo = LessonInfo {
         "Spherical coordinates and E = πL0",
     ),
     figure: Tr::new(
-        "Рис. 5. Площадка dω = sinθ dθ dφ; равномерное небо",
-        "Fig. 5. The patch dω = sinθ dθ dφ; a uniform sky",
+        "Полусфера из площадок рис. 5 (dω = sinθ dθ dφ); равномерное небо",
+        "The hemisphere in Fig. 5's patches (dω = sinθ dθ dφ); a uniform sky",
     ),
     formula: "E = ∫∫ L_0 cosθ sinθ dθ dφ = π L_0;   0 ≤ θ ≤ π/2,  0 ≤ φ ≤ 2π",
     text: Tr::new(
