@@ -205,34 +205,41 @@ fn a_scripted_screenshot_exits_by_itself_with_the_status_of_the_write() {
     let bytes = std::fs::read(&png).expect("the PNG is written");
     assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "a PNG file");
 
-    let missing = home.0.join("no/such/folder/shot.png");
-    let missing_arg = missing.to_string_lossy().into_owned();
-    let args = [
-        "--fresh",
-        "--size",
-        "640x400",
-        "--screenshot",
-        &missing_arg,
-        "--exit-after-frames",
-        "5",
+    // A missing folder, and no permission: sysfs refuses new files even to root (a
+    // read-only folder would not stop root).
+    let refused = [
+        home.0.join("no/such/folder/shot.png"),
+        std::path::PathBuf::from("/sys/steradian-shot.png"),
     ];
-    let out = run_with_limit(home.command(Some(&x.1), &args), LIMIT);
-    let lines = stderr_lines(&out);
-    assert_ne!(
-        out.status.code(),
-        Some(0),
-        "a failed write is a failure: {lines:?}"
-    );
-    let about: Vec<_> = lines
-        .iter()
-        .filter(|l| l.contains("--screenshot"))
-        .collect();
-    assert_eq!(about.len(), 1, "one line names the screenshot: {lines:?}");
-    assert!(
-        about[0].contains(&missing_arg),
-        "it names the path: {about:?}"
-    );
-    assert!(!missing.exists(), "nothing written");
+    for missing in refused {
+        let missing_arg = missing.to_string_lossy().into_owned();
+        let args = [
+            "--fresh",
+            "--size",
+            "640x400",
+            "--screenshot",
+            &missing_arg,
+            "--exit-after-frames",
+            "5",
+        ];
+        let out = run_with_limit(home.command(Some(&x.1), &args), LIMIT);
+        let lines = stderr_lines(&out);
+        assert_ne!(
+            out.status.code(),
+            Some(0),
+            "a failed write is a failure: {lines:?}"
+        );
+        let about: Vec<_> = lines
+            .iter()
+            .filter(|l| l.contains("--screenshot"))
+            .collect();
+        assert_eq!(about.len(), 1, "one line names the screenshot: {lines:?}");
+        assert!(
+            about[0].contains(&missing_arg),
+            "it names the path: {about:?}"
+        );
+        assert!(!missing.exists(), "nothing written");
+    }
     assert!(!home.state().exists(), "--fresh writes no state");
 }
 
