@@ -20,7 +20,7 @@ sleep 1
 runtime=$(mktemp -d)
 
 lessons=(plane_angle solid_angle small_patch footprint spherical_patch irradiance theta_phi
-  rectangle_light estimator_race failures)
+  rectangle_light estimator_race failures visibility)
 status=0
 for id in "${lessons[@]}"; do
   png="$out/$id.png"
@@ -29,7 +29,7 @@ for id in "${lessons[@]}"; do
   # the picture shows samples and curves, not the empty start state.
   extra=(--exit-after-frames 20)
   case $id in
-    irradiance | rectangle_light | failures) extra=(--run --exit-after-frames 90) ;;
+    irradiance | rectangle_light | failures | visibility) extra=(--run --exit-after-frames 90) ;;
   esac
   # The app exits by itself once the PNG is written (status 0) or cannot be (status 1,
   # one line on stderr); the timeout is only a safety net.

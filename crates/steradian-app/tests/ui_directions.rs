@@ -430,3 +430,118 @@ fn run_option_starts_sampling_in_the_open_lesson_and_only_with_it() {
         }
     }
 }
+
+fn visibility<'a>(h: &'a mut Harness<'_, SteradianApp>) -> &'a mut lessons::Visibility {
+    h.state_mut()
+        .lesson_as::<lessons::Visibility>()
+        .expect("the visibility lesson is open")
+}
+
+/// The visibility lesson's readouts after `k` samples: the exact values straight from
+/// the core's evaluation (E with visibility, the sum of the unoccluded parts, the lamp's
+/// visible solid angle) and each panel's running estimate from the core's tracer.
+fn assert_visibility_readouts(h: &mut Harness<'_, SteradianApp>, k: u64) {
+    let s = visibility(h).settings.clone();
+    let scene = s.scene().expect("scene");
+    let ev = scene.evaluate().expect("evaluated");
+    assert_label(
+        h,
+        &readout_text("точное E с видимостью", &ok(ev.irradiance), "Вт/м²"),
+    );
+    let parts = ev
+        .emitters
+        .iter()
+        .map(|e| e.unoccluded_irradiance)
+        .sum::<f64>()
+        + ev.sky.as_ref().map_or(0.0, |s| s.unoccluded_irradiance);
+    assert_label(
+        h,
+        &readout_text("сумма частей (без видимости)", &ok(parts), "Вт/м²"),
+    );
+    assert_label(
+        h,
+        &readout_text(
+            "видимый телесный угол",
+            &ok(ev.emitters[0].visible_solid_angle),
+            "ср",
+        ),
+    );
+    let kinds = [
+        EstimatorKind::CosineHemisphere,
+        EstimatorKind::Area,
+        EstimatorKind::AreaNoVisibility,
+        EstimatorKind::SolidAngle,
+    ];
+    for kind in kinds {
+        let t = Tracer::new(&scene, kind, s.point_set(), s.seed, 0, s.samples).expect("tracer");
+        let est = core_estimate(&t, k);
+        let name = steradian_app::i18n::method_name(kind, steradian_app::i18n::Lang::Ru);
+        assert_label(h, &format!("{name}: N = {k}"));
+        assert_label(
+            h,
+            &readout_text(&format!("{name}: оценка E"), &ok(est.mean()), "Вт/м²"),
+        );
+        assert_std_error(h, &format!("{name}: ст. ошибка"), k, est.std_error());
+    }
+}
+
+#[test]
+fn visibility_readouts_are_the_core_values_and_the_area_form_without_v_is_wrong() {
+    let Some(mut h) = harness("visibility_readouts", "visibility", Some(5)) else {
+        return;
+    };
+    h.run();
+    // The default is the blocker preset: its edge in the plane x = 0 through P hides the
+    // half x > 0 of the unit square, so E is half the square's closed form 4 s atan s.
+    let s = 0.5 / 1.25f64.sqrt();
+    let half = 2.0 * s * s.atan();
+    let ev = visibility(&mut h)
+        .settings
+        .scene()
+        .expect("scene")
+        .evaluate()
+        .expect("E");
+    assert!(
+        (ev.irradiance - half).abs() < 1e-12,
+        "{} vs {half}",
+        ev.irradiance
+    );
+    h.get_by_label("шаг").click();
+    h.run();
+    assert_visibility_readouts(&mut h, 1);
+    visibility(&mut h).take(1023);
+    h.run();
+    assert_visibility_readouts(&mut h, 1024);
+    // Without the shadow ray the area estimate is far from E (it converges to the sum of
+    // the parts, 2 × E here); with it, it is within 4.5 standard errors of E.
+    let with = visibility(&mut h).estimate(1).expect("area");
+    let without = visibility(&mut h)
+        .estimate(2)
+        .expect("area without visibility");
+    assert!(
+        (with.mean() - half).abs() < 4.5 * with.std_error(),
+        "with V: {} ± {}",
+        with.mean(),
+        with.std_error()
+    );
+    assert!(
+        (without.mean() - half).abs() > 10.0 * without.std_error().max(1e-3 * half),
+        "without V: {} is not far from {half}",
+        without.mean()
+    );
+    assert!(
+        (without.mean() - 2.0 * half).abs() < 4.5 * without.std_error(),
+        "without V: {} ± {} vs the sum of parts {}",
+        without.mean(),
+        without.std_error(),
+        2.0 * half
+    );
+    // A sky and a moved blocker: the readouts follow the core again.
+    visibility(&mut h).settings.sky = true;
+    visibility(&mut h).settings.blocker_x = 0.2;
+    visibility(&mut h).settings.blocker_tilt_deg = 20.0;
+    h.run();
+    visibility(&mut h).take(300);
+    h.run();
+    assert_visibility_readouts(&mut h, 300);
+}

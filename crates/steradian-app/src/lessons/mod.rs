@@ -25,6 +25,7 @@ mod small_patch;
 mod solid_angle;
 mod spherical_patch;
 mod theta_phi;
+mod visibility;
 
 pub use failures::Failures;
 pub use footprint::Footprint;
@@ -36,6 +37,7 @@ pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
 pub use spherical_patch::SphericalPatch;
 pub use theta_phi::ThetaPhi;
+pub use visibility::Visibility;
 
 /// What a lesson gets from the app each frame.
 #[derive(Debug, Clone, Copy)]
@@ -219,6 +221,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<RectangleLight>::default(),
         Box::<EstimatorRace>::default(),
         Box::<Failures>::default(),
+        Box::<Visibility>::default(),
     ]
 }
 
