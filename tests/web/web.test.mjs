@@ -163,6 +163,23 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== second.pixels[i]) changed++;
     assert.ok(changed > first.pixels.length * 0.01,
       `the view did not change: ${changed} of ${first.pixels.length} bytes differ`);
+
+    // Lesson 11 by its hash: the visibility lesson opens and draws its own view.
+    await page.evaluate(() => { location.hash = "#visibility"; });
+    let third;
+    for (let i = 0; i < 40; i++) {
+      await page.waitForTimeout(250);
+      third = await canvasStats(page);
+      let diff = 0;
+      for (let k = 0; k < second.pixels.length; k += 97) if (second.pixels[k] !== third.pixels[k]) diff++;
+      if (diff > second.pixels.length / 97 * 0.01) break;
+    }
+    await page.screenshot({ path: path.join(out, "web-visibility.png") });
+    let moved = 0;
+    for (let i = 0; i < second.pixels.length; i++) if (second.pixels[i] !== third.pixels[i]) moved++;
+    assert.ok(moved > second.pixels.length * 0.01,
+      `#visibility did not change the view: ${moved} of ${second.pixels.length} bytes differ`);
+    assert.ok(!logs.some((l) => l.startsWith("pageerror")), `no page errors\n${logs.join("\n")}`);
   } finally {
     await browser.close();
     server.kill();

@@ -506,6 +506,15 @@ fn visibility_readouts_are_the_core_values_and_the_area_form_without_v_is_wrong(
         "{} vs {half}",
         ev.irradiance
     );
+    // Step 1 shows the lamp alone: the whole square's 4 s atan s.
+    h.state_mut().set_step(0);
+    h.run();
+    assert_label(
+        &h,
+        &readout_text("точное E источника", &ok(2.0 * half), "Вт/м²"),
+    );
+    h.state_mut().set_step(5);
+    h.run();
     h.get_by_label("шаг").click();
     h.run();
     assert_visibility_readouts(&mut h, 1);

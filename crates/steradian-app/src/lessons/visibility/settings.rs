@@ -142,6 +142,8 @@ pub struct Exact {
     pub e: f64,
     /// E as the sum of the parts, each as if nothing hid it, W/m².
     pub sum_of_parts: f64,
+    /// The lamp's E as if nothing were in the way (and no sky), W/m².
+    pub lamp_alone: f64,
     /// The lamp's whole solid angle, sr.
     pub lamp_omega: f64,
     /// The solid angle of the lamp's visible part, sr.
@@ -165,6 +167,7 @@ impl Exact {
                 .map(|e| e.unoccluded_irradiance)
                 .sum::<f64>()
                 + sky,
+            lamp_alone: lamp.map_or(0.0, |e| e.unoccluded_irradiance),
             lamp_omega: lamp.map_or(0.0, |e| e.solid_angle),
             visible_omega: lamp.map_or(0.0, |e| e.visible_solid_angle),
         })
