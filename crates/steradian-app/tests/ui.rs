@@ -290,3 +290,49 @@ fn corrupt_saved_state_falls_back_to_defaults_with_a_message() {
     );
     h.run();
 }
+
+/// Whether a readout `prefix` followed by a number is on screen (a formula such as
+/// "dA = r² dω / cosθ" is not a readout).
+fn readout_shown(h: &Harness<'_, SteradianApp>, prefix: &str) -> bool {
+    use egui_kittest::kittest::NodeT as _;
+    h.query_all_by_label_contains(prefix).any(|n| {
+        let a = n.accesskit_node();
+        let text = a.value().or_else(|| a.label()).unwrap_or_default();
+        text.strip_prefix(prefix)
+            .is_some_and(|r| r.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '−'))
+    })
+}
+
+/// Lessons 1–5 reveal their readouts with the step that explains them: at step 1 a later
+/// step's readout is not on screen, at its own step it is.
+#[test]
+fn readouts_appear_with_their_step() {
+    let cases = [
+        ("plane_angle", "s/r = ", 3),
+        ("plane_angle", "θ = ", 2),
+        ("solid_angle", "S/r² = ", 3),
+        ("solid_angle", "ω = ", 2),
+        ("small_patch", "отн. ошибка = ", 2),
+        ("footprint", "dA = ", 2),
+        ("spherical_patch", "h = dθ = ", 2),
+        ("spherical_patch", "площадь точно = ", 1),
+    ];
+    for (lesson, prefix, step) in cases {
+        let Some(mut h) = harness(&format!("reveal_{lesson}_{step}"), lesson) else {
+            return;
+        };
+        h.state_mut().set_step(0);
+        h.run();
+        assert!(
+            !readout_shown(&h, prefix),
+            "{lesson}: {prefix:?} shown at step 1"
+        );
+        h.state_mut().set_step(step);
+        h.run();
+        assert!(
+            readout_shown(&h, prefix),
+            "{lesson}: {prefix:?} not shown at step {}",
+            step + 1
+        );
+    }
+}

@@ -163,7 +163,10 @@ impl Lesson for Footprint {
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let lang = cx.lang;
         readout(ui, "dω", &self.domega(), "sr");
-        readout(ui, "dA", &self.area(), "");
+        // The footprint's area appears with its step (3: the footprint on the plane).
+        if cx.step >= 2 {
+            readout(ui, "dA", &self.area(), "");
+        }
         ui.separator();
         ui.add(
             egui::Slider::new(&mut self.half_angle_deg, 0.5..=20.0)

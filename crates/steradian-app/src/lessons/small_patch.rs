@@ -197,25 +197,33 @@ impl Lesson for SmallPatch {
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let lang = cx.lang;
         let patch = self.patch();
-        readout(
-            ui,
-            lang.tr("ω точно", "ω exact"),
-            &field(&patch, |p| p.exact),
-            "sr",
-        );
+        // Each readout appears with its step: the small-patch form from step 1, the exact
+        // ω with the projection (step 2), the error with its step (3).
+        if cx.step >= 1 {
+            readout(
+                ui,
+                lang.tr("ω точно", "ω exact"),
+                &field(&patch, |p| p.exact),
+                "sr",
+            );
+        }
         readout(ui, "dA cosθ/r²", &field(&patch, |p| p.approx), "sr");
-        readout(
-            ui,
-            lang.tr("отн. ошибка", "rel. error"),
-            &field(&patch, |p| p.rel_error),
-            "",
-        );
-        readout(
-            ui,
-            lang.tr("ω прямоугольника", "ω of the rectangle"),
-            &self.omega_rectangle(),
-            "sr",
-        );
+        if cx.step >= 2 {
+            readout(
+                ui,
+                lang.tr("отн. ошибка", "rel. error"),
+                &field(&patch, |p| p.rel_error),
+                "",
+            );
+        }
+        if cx.step >= 1 {
+            readout(
+                ui,
+                lang.tr("ω прямоугольника", "ω of the rectangle"),
+                &self.omega_rectangle(),
+                "sr",
+            );
+        }
         ui.separator();
         ui.add(
             egui::Slider::new(&mut self.side, 0.001..=4.0)

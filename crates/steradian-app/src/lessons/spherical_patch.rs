@@ -200,21 +200,26 @@ impl Lesson for SphericalPatch {
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let lang = cx.lang;
         let patch = self.patch();
-        readout(
-            ui,
-            lang.tr("площадь точно", "exact area"),
-            &field(&patch, |p| p.exact),
-            "sr",
-        );
-        readout(ui, "sinθ dθ dφ", &field(&patch, |p| p.approx), "sr");
-        readout(
-            ui,
-            lang.tr("отн. ошибка", "rel. error"),
-            &field(&patch, |p| p.rel_error),
-            "",
-        );
-        readout(ui, "h = dθ", &field(&patch, |p| p.h), "");
-        readout(ui, "w = sinθ dφ", &field(&patch, |p| p.w), "");
+        // The patch's numbers appear with the patch (step 2), its sides with step 3.
+        if cx.step >= 1 {
+            readout(
+                ui,
+                lang.tr("площадь точно", "exact area"),
+                &field(&patch, |p| p.exact),
+                "sr",
+            );
+            readout(ui, "sinθ dθ dφ", &field(&patch, |p| p.approx), "sr");
+            readout(
+                ui,
+                lang.tr("отн. ошибка", "rel. error"),
+                &field(&patch, |p| p.rel_error),
+                "",
+            );
+        }
+        if cx.step >= 2 {
+            readout(ui, "h = dθ", &field(&patch, |p| p.h), "");
+            readout(ui, "w = sinθ dφ", &field(&patch, |p| p.w), "");
+        }
         ui.separator();
         ui.add(egui::Slider::new(&mut self.theta_deg, 0.0..=170.0).text("θ, °"));
         ui.add(egui::Slider::new(&mut self.phi_deg, 0.0..=360.0).text("φ, °"));
