@@ -94,6 +94,22 @@ fn solid_angle_controls_change_readout_to_core_value() {
         .clone()
         .map(steradian::solid_angle::fraction_of_sphere);
     assert_label(&h, &readout_text("ω/4π", &fraction, ""));
+    // Step 4's sphere is not the unit sphere: S = ω r² differs from ω, S/r² equals it.
+    let l = h
+        .state_mut()
+        .lesson_as::<lessons::SolidAngle>()
+        .expect("lesson 2 is SolidAngle")
+        .clone();
+    assert!(
+        (l.r - 1.0).abs() > 0.1,
+        "step 4 shows a sphere of radius r != 1"
+    );
+    let omega = steradian::solid_angle::of_shape(DVec3::from_array(l.p), &l.shape().unwrap());
+    let s = omega
+        .clone()
+        .and_then(|w| steradian::solid_angle::area_on_sphere(w, l.r));
+    assert_label(&h, &readout_text("S", &s, ""));
+    assert_label(&h, &readout_text("S/r²", &omega, "ср"));
 }
 
 #[test]

@@ -23,7 +23,9 @@ pub struct SolidAngle {
     pub emitter: EmitterParams,
     /// The point P (centre of the sphere).
     pub p: [f64; 3],
-    /// Radius r of the sphere the projection is drawn on.
+    /// Radius r of the sphere the projection is drawn on from step 4 (steps 1–3 use the
+    /// unit sphere). 1.6 by default, so that entering step 4 visibly grows the sphere while
+    /// ω = S/r² stays the same.
     pub r: f64,
     /// The camera.
     pub camera: Camera,
@@ -44,7 +46,7 @@ impl Default for SolidAngle {
         Self {
             emitter: EmitterParams::default(),
             p: [0.0; 3],
-            r: 1.0,
+            r: 1.6,
             camera: Camera::default(),
             show_points: false,
             show_horizon: false,
