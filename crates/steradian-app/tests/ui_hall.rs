@@ -19,6 +19,14 @@ const HALLS: [(f32, f32, f32); 2] = [(1920.0, 1080.0, 2.0), (1280.0, 720.0, 1.6)
 
 /// The labels of the buttons that start a lesson's run.
 const RUN_BUTTONS: [&str; 4] = ["Старт", "Run", "пуск", "run"];
+/// The lessons whose last step has a run (`Lesson::run_from_step`).
+const RUN_LESSONS: [&str; 5] = [
+    "irradiance",
+    "rectangle_light",
+    "estimator_race",
+    "failures",
+    "visibility",
+];
 
 #[test]
 fn every_lesson_at_hall_scale_keeps_legends_off_plots_and_its_run_control_on_screen() {
@@ -63,6 +71,19 @@ fn every_lesson_at_hall_scale_keeps_legends_off_plots_and_its_run_control_on_scr
                         let list = lang.tr("Уроки", "Lessons");
                         if hh.query_all_by_label(list).next().is_some() {
                             problems.push(format!("{at}: the lesson list is shown"));
+                        }
+                        // With the panel folded, a lesson with a run keeps its run button
+                        // on screen in the readout strip.
+                        if RUN_LESSONS.contains(id) {
+                            let label = lang.tr("▶ пуск", "▶ run");
+                            match hh.query_all_by_label(label).next() {
+                                Some(node) if screen.expand(1.0).contains_rect(node.rect()) => {}
+                                Some(node) => problems.push(format!(
+                                    "{at}: {label:?} at {:?}, off screen {screen:?}",
+                                    node.rect()
+                                )),
+                                None => problems.push(format!("{at}: no {label:?} in the strip")),
+                            }
                         }
                     } else {
                         for label in RUN_BUTTONS {

@@ -78,6 +78,20 @@ impl SteradianApp {
                 {
                     self.show_controls = true;
                 }
+                // The control that starts the lesson's run stays on screen with the panel
+                // folded (the lesson's own row is off stage).
+                let lesson = &mut self.lessons[self.current];
+                if lesson.run_from_step().is_some_and(|s| cx.step >= s)
+                    && ui
+                        .button(cx.lang.tr("▶ пуск", "▶ run"))
+                        .on_hover_text(
+                            cx.lang
+                                .tr("запустить расчёт урока", "start the lesson's run"),
+                        )
+                        .clicked()
+                {
+                    lesson.start_run(&ctx);
+                }
                 ui.separator();
                 egui::ScrollArea::vertical()
                     .scroll_bar_visibility(super::VISIBLE_BARS)
