@@ -311,8 +311,10 @@ impl Lesson for RectangleLight {
                 .collect();
             with_legend(ui, &keys, |ui| {
                 Plot::new("rectangle_light_convergence")
-                    .x_axis_label("log10 N")
-                    .y_axis_label(cx.lang.tr("log10 |отн. ошибка|", "log10 |relative error|"))
+                    .x_axis_label("N")
+                    .y_axis_label(cx.lang.tr("|отн. ошибка|", "|relative error|"))
+                    .x_axis_formatter(common::pow10_label)
+                    .y_axis_formatter(common::pow10_label)
                     .allow_scroll(false)
                     .include_x(0.0)
                     .include_x((settings.samples as f64).log10())

@@ -143,8 +143,10 @@ impl Visibility {
             .map(|x| ((x.sum_of_parts - x.e) / x.e).abs().log10());
         with_legend(ui, &keys, |ui| {
             Plot::new("visibility_convergence")
-                .x_axis_label("log10 N")
-                .y_axis_label(lang.tr("log10 |отн. ошибка|", "log10 |relative error|"))
+                .x_axis_label("N")
+                .y_axis_label(lang.tr("|отн. ошибка|", "|relative error|"))
+                .x_axis_formatter(common::pow10_label)
+                .y_axis_formatter(common::pow10_label)
                 .allow_scroll(false)
                 .include_x(0.0)
                 .include_x((settings.samples as f64).log10())
