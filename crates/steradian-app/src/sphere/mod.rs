@@ -184,3 +184,31 @@ pub fn too_many_vertices(shape: &Shape) -> Option<usize> {
         .map(|v| v.len())
         .filter(|&n| n > MAX_VERTICES)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::{MAX_VERTICES, too_many_vertices};
+    use glam::DVec3;
+    use steradian::geometry::{Disk, Polygon, Shape};
+
+    fn ngon(n: usize) -> Shape {
+        let ring = (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                DVec3::new(a.cos(), a.sin(), 1.0)
+            })
+            .collect();
+        Shape::Polygon(Polygon::new(ring).expect("a regular polygon"))
+    }
+
+    #[test]
+    fn polygons_up_to_the_cap_are_drawn_and_larger_ones_are_named() {
+        assert_eq!(MAX_VERTICES, 64, "the shader's vertex array");
+        for n in [3, 12, MAX_VERTICES] {
+            assert_eq!(too_many_vertices(&ngon(n)), None, "{n}-gon is drawn");
+        }
+        assert_eq!(too_many_vertices(&ngon(65)), Some(65), "a 65-gon is refused");
+        let disk = Disk::new(DVec3::Z, DVec3::NEG_Z, 0.5).expect("disk");
+        assert_eq!(too_many_vertices(&Shape::Disk(disk)), None, "not a polygon");
+    }
+}
