@@ -207,10 +207,14 @@ fn a_scripted_screenshot_exits_by_itself_with_the_status_of_the_write() {
 
     // A missing folder, and no permission: sysfs refuses new files even to root (a
     // read-only folder would not stop root).
-    let refused = [
-        home.0.join("no/such/folder/shot.png"),
-        std::path::PathBuf::from("/sys/steradian-shot.png"),
-    ];
+    let mut refused = vec![home.0.join("no/such/folder/shot.png")];
+    let denied = std::path::PathBuf::from("/sys/steradian-shot.png");
+    if std::fs::write(&denied, b"probe").is_err() {
+        refused.push(denied);
+    } else {
+        // Not a sysfs here (a plain folder): no folder refuses root, so no such case.
+        let _ = std::fs::remove_file(&denied);
+    }
     for missing in refused {
         let missing_arg = missing.to_string_lossy().into_owned();
         let args = [
