@@ -352,3 +352,35 @@ fn readouts_appear_with_their_step() {
         );
     }
 }
+
+/// The View menu's line width reaches every figure: lessons 2, 3, 4, 5 and 7 draw their
+/// figures differently at width 3 than at width 1 (hundreds of pixels change).
+#[test]
+fn the_line_width_setting_widens_every_figure() {
+    for lesson in [
+        "solid_angle",
+        "small_patch",
+        "footprint",
+        "spherical_patch",
+        "theta_phi",
+    ] {
+        let Some(mut h) = harness(&format!("line_width_{lesson}"), lesson) else {
+            return;
+        };
+        let mut images = Vec::new();
+        for width in [1.0_f32, 3.0] {
+            h.state_mut().settings.line_width = width;
+            h.run();
+            images.push(h.render().expect("render with wgpu"));
+        }
+        let changed = images[0]
+            .pixels()
+            .zip(images[1].pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(
+            changed > 300,
+            "{lesson}: only {changed} pixels change from line width 1 to 3"
+        );
+    }
+}

@@ -144,7 +144,7 @@ impl Lesson for Footprint {
                     &painter,
                     DVec3::ZERO,
                     end,
-                    egui::Stroke::new(1.0, Color32::from_rgb(255, 140, 30)),
+                    egui::Stroke::new(1.0 * cx.line, Color32::from_rgb(255, 140, 30)),
                 );
             }
             if let Some(n) = n.filter(|_| cx.step >= 1) {
@@ -152,7 +152,7 @@ impl Lesson for Footprint {
                     &painter,
                     c,
                     c + 0.6 * n,
-                    egui::Stroke::new(2.0, Color32::LIGHT_GREEN),
+                    egui::Stroke::new(2.0 * cx.line, Color32::LIGHT_GREEN),
                 );
                 proj.text(&painter, c + 0.6 * n, "n", Color32::LIGHT_GREEN);
             }

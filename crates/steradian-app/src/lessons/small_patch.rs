@@ -140,9 +140,9 @@ impl Lesson for SmallPatch {
                 &proj,
                 &painter,
                 DVec3::ZERO,
-                &out,
-                1,
+                (&out, 1),
                 Color32::from_rgb(250, 230, 120),
+                cx.line,
             );
             if let Some(n) = shape.normal() {
                 let c = DVec3::new(0.0, 0.0, self.distance);
@@ -150,7 +150,7 @@ impl Lesson for SmallPatch {
                     &painter,
                     c,
                     c + 0.6 * n,
-                    egui::Stroke::new(2.0, Color32::LIGHT_GREEN),
+                    egui::Stroke::new(2.0 * cx.line, Color32::LIGHT_GREEN),
                 );
             }
         }

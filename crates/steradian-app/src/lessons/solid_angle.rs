@@ -171,22 +171,27 @@ impl Lesson for SolidAngle {
                     &proj,
                     &painter,
                     p,
-                    &out,
-                    every,
+                    (&out, every),
                     Color32::from_rgb(250, 230, 120),
+                    cx.line,
                 );
             } else {
                 proj.polyline(
                     &painter,
                     &out,
-                    egui::Stroke::new(2.0, Color32::from_rgb(250, 230, 120)),
+                    egui::Stroke::new(2.0 * cx.line, Color32::from_rgb(250, 230, 120)),
                 );
             }
         }
         proj.text(&painter, p, "P", ui.visuals().text_color());
         if self.show_horizon {
             let n = p + 1.4 * radius * DVec3::Z;
-            proj.line(&painter, p, n, egui::Stroke::new(2.5, Color32::LIGHT_GREEN));
+            proj.line(
+                &painter,
+                p,
+                n,
+                egui::Stroke::new(2.5 * cx.line, Color32::LIGHT_GREEN),
+            );
             proj.text(&painter, n, "n", Color32::LIGHT_GREEN);
         }
     }

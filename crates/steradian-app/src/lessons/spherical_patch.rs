@@ -103,6 +103,7 @@ impl Lesson for SphericalPatch {
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lw = cx.line;
         let (t0, p0) = (self.theta_deg.to_radians(), self.phi_deg.to_radians());
         let (t1, p1) = (
             (self.theta_deg + self.dtheta_deg).to_radians(),
@@ -124,7 +125,7 @@ impl Lesson for SphericalPatch {
         let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
         let painter = ui.painter_at(resp.rect);
         let fg = ui.visuals().text_color();
-        let axis = Stroke::new(1.5, fg);
+        let axis = Stroke::new(1.5 * lw, fg);
         proj.line(&painter, DVec3::ZERO, 1.3 * DVec3::Z, axis);
         proj.text(&painter, 1.3 * DVec3::Z, "z", fg);
         let p = on_sphere(t0, p0);
@@ -132,14 +133,18 @@ impl Lesson for SphericalPatch {
             &painter,
             DVec3::ZERO,
             p,
-            Stroke::new(1.5, Color32::from_rgb(255, 140, 30)),
+            Stroke::new(1.5 * lw, Color32::from_rgb(255, 140, 30)),
         );
         // θ arc on the meridian and φ arc on the equator.
         let n = 40;
         let arc_t: Vec<DVec3> = (0..=n)
             .map(|k| 0.35 * on_sphere(t0 * f64::from(k) / f64::from(n), p0))
             .collect();
-        proj.polyline(&painter, &arc_t, Stroke::new(1.5, Color32::LIGHT_GREEN));
+        proj.polyline(
+            &painter,
+            &arc_t,
+            Stroke::new(1.5 * lw, Color32::LIGHT_GREEN),
+        );
         proj.text(
             &painter,
             0.4 * on_sphere(t0 * 0.5, p0),
@@ -154,14 +159,19 @@ impl Lesson for SphericalPatch {
                 )
             })
             .collect();
-        proj.polyline(&painter, &arc_p, Stroke::new(1.5, Color32::LIGHT_BLUE));
+        proj.polyline(&painter, &arc_p, Stroke::new(1.5 * lw, Color32::LIGHT_BLUE));
         proj.text(
             &painter,
             0.55 * on_sphere(std::f64::consts::FRAC_PI_2, p0 * 0.5),
             "φ",
             Color32::LIGHT_BLUE,
         );
-        proj.line(&painter, DVec3::ZERO, DVec3::X * 1.2, Stroke::new(1.0, fg));
+        proj.line(
+            &painter,
+            DVec3::ZERO,
+            DVec3::X * 1.2,
+            Stroke::new(1.0 * lw, fg),
+        );
         proj.text(&painter, DVec3::X * 1.2, "x", fg);
         if cx.step >= 2 {
             // The parallel at θ: a circle of radius sinθ about the z axis, and that radius.
@@ -169,9 +179,9 @@ impl Lesson for SphericalPatch {
                 .map(|k| on_sphere(t0, std::f64::consts::TAU * f64::from(k) / 96.0))
                 .collect();
             let yellow = Color32::from_rgb(250, 230, 120);
-            proj.polyline(&painter, &circle, Stroke::new(1.5, yellow));
+            proj.polyline(&painter, &circle, Stroke::new(1.5 * lw, yellow));
             let c = DVec3::new(0.0, 0.0, t0.cos());
-            proj.line(&painter, c, p, Stroke::new(1.5, yellow));
+            proj.line(&painter, c, p, Stroke::new(1.5 * lw, yellow));
             proj.text(&painter, 0.5 * (c + p), "sinθ", yellow);
             // Sides h (meridian) and w (parallel).
             let h: Vec<DVec3> = (0..=16)
@@ -180,8 +190,8 @@ impl Lesson for SphericalPatch {
             let w: Vec<DVec3> = (0..=16)
                 .map(|k| on_sphere(t0, p0 + (p1 - p0) * f64::from(k) / 16.0))
                 .collect();
-            proj.polyline(&painter, &h, Stroke::new(3.0, Color32::LIGHT_RED));
-            proj.polyline(&painter, &w, Stroke::new(3.0, Color32::LIGHT_RED));
+            proj.polyline(&painter, &h, Stroke::new(3.0 * lw, Color32::LIGHT_RED));
+            proj.polyline(&painter, &w, Stroke::new(3.0 * lw, Color32::LIGHT_RED));
             proj.text(
                 &painter,
                 on_sphere(0.5 * (t0 + t1), p0) * 1.05,

@@ -207,7 +207,11 @@ mod tests {
         for n in [3, 12, MAX_VERTICES] {
             assert_eq!(too_many_vertices(&ngon(n)), None, "{n}-gon is drawn");
         }
-        assert_eq!(too_many_vertices(&ngon(65)), Some(65), "a 65-gon is refused");
+        assert_eq!(
+            too_many_vertices(&ngon(65)),
+            Some(65),
+            "a 65-gon is refused"
+        );
         let disk = Disk::new(DVec3::Z, DVec3::NEG_Z, 0.5).expect("disk");
         assert_eq!(too_many_vertices(&Shape::Disk(disk)), None, "not a polygon");
     }

@@ -45,19 +45,20 @@ pub fn outline(shape: &Shape, from: DVec3, n: usize) -> Vec<DVec3> {
     }
 }
 
-/// Draws rays from `from` to every `every`-th outline point and the outline itself.
+/// Draws rays from `from` to every `every`-th outline point and the outline itself, with
+/// widths 1 and 2 points times `line` (the View menu's line width, `Cx::line`).
 pub fn draw_rays(
     proj: &Projector,
     painter: &egui::Painter,
     from: DVec3,
-    outline: &[DVec3],
-    every: usize,
+    (outline, every): (&[DVec3], usize),
     color: egui::Color32,
+    line: f32,
 ) {
     for q in outline.iter().step_by(every.max(1)) {
-        proj.line(painter, from, *q, egui::Stroke::new(1.0, color));
+        proj.line(painter, from, *q, egui::Stroke::new(line, color));
     }
-    proj.polyline(painter, outline, egui::Stroke::new(2.0, color));
+    proj.polyline(painter, outline, egui::Stroke::new(2.0 * line, color));
 }
 
 /// A fixed demonstration set of `n` points spread evenly over the sphere of radius

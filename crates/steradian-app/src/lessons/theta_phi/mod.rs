@@ -211,7 +211,7 @@ impl ThetaPhi {
         }
         painter.add(egui::Shape::mesh(mesh));
         // Grid lines while the cells are large enough to see.
-        let line = Stroke::new(1.0, ui.visuals().weak_text_color());
+        let line = Stroke::new(1.0 * cx.line, ui.visuals().weak_text_color());
         if nt <= 48 && np <= 96 {
             for i in 0..=nt {
                 let t = i as f64 * dt;
@@ -238,7 +238,7 @@ impl ThetaPhi {
             outline.push(to_screen(t1, p1 - (p1 - p0) * f64::from(k) / 16.0));
         }
         outline.push(to_screen(t0, p0));
-        let hl = Stroke::new(2.5, Color32::WHITE);
+        let hl = Stroke::new(2.5 * cx.line, Color32::WHITE);
         painter.add(egui::Shape::line(outline, hl));
         let font = egui::FontId::proportional(14.0);
         let text = ui.visuals().strong_text_color();
@@ -256,7 +256,11 @@ impl ThetaPhi {
             font.clone(),
             text,
         );
-        painter.circle_stroke(centre, radius, Stroke::new(1.5, ui.visuals().text_color()));
+        painter.circle_stroke(
+            centre,
+            radius,
+            Stroke::new(1.5 * cx.line, ui.visuals().text_color()),
+        );
         painter.text(
             centre + egui::vec2(0.0, radius + 6.0),
             egui::Align2::CENTER_TOP,
