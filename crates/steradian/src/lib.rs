@@ -91,11 +91,9 @@
 //! with `cargo run -p steradian --example hw2_cosine_sampler`.
 //!
 //! ## Where to start
-//! * Shapes ([`Triangle`](geometry::Triangle), [`Polygon`](geometry::Polygon),
-//!   [`Rectangle`](geometry::Rectangle), [`Disk`](geometry::Disk),
-//!   [`Sphere`](geometry::Sphere)) and their methods `solid_angle(p)`,
-//!   `solid_angle_signed(p)`, `irradiance(&receiver, radiance, two_sided)`; any shape
-//!   `.into()` a [`Shape`](geometry::Shape).
+//! * Shapes ([`Triangle`], [`Polygon`], [`Rectangle`], [`Disk`], [`Sphere`]) and their
+//!   methods `solid_angle(p)`, `solid_angle_signed(p)`, `irradiance(&receiver, radiance,
+//!   two_sided)`; any shape `.into()` a [`Shape`].
 //! * A scene: [`Scene::one_lamp`](scene::Scene::one_lamp) in code, a TOML file with
 //!   `text.parse::<Scene>()` or [`Scene::from_path`](scene::Scene::from_path), or a
 //!   compiled-in [`Scene::preset`](scene::Scene::preset); then
