@@ -215,3 +215,31 @@ pub fn jittered_note(ui: &mut egui::Ui, lang: Lang) {
         .color(ui.visuals().warn_fg_color),
     );
 }
+
+/// The [`Lesson`](super::Lesson) methods that every lesson with a `run:
+/// SamplingRun<Settings, _>` field and a `settings: Settings` field (with `per_frame`) writes
+/// the same way: `tick` takes the frame's samples, the settings are the saved state,
+/// `start_run` runs as the run button does, `has_run` once the run is built. Expands inside
+/// `impl Lesson for …` (lessons 6, 8 and 11).
+macro_rules! sampling_lesson_methods {
+    () => {
+        fn tick(&mut self, ctx: &eframe::egui::Context, _cx: $crate::lessons::Cx) {
+            self.run.tick(ctx, &self.settings, self.settings.per_frame);
+        }
+        fn saved(&mut self) -> Option<&mut dyn $crate::lessons::Saved> {
+            Some(&mut self.settings)
+        }
+        fn saved_ref(&self) -> Option<&dyn $crate::lessons::Saved> {
+            Some(&self.settings)
+        }
+        /// Takes samples every frame, as the run button does.
+        fn start_run(&mut self, ctx: &eframe::egui::Context) -> bool {
+            self.run.start(ctx, &self.settings);
+            true
+        }
+        fn has_run(&self) -> bool {
+            self.run.get().is_some()
+        }
+    };
+}
+pub(crate) use sampling_lesson_methods;

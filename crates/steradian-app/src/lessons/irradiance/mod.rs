@@ -15,7 +15,7 @@ mod settings;
 pub use settings::{ESTIMATORS, Light, Settings};
 
 use super::sampling::{self, Sampled, Samples, SamplingRun};
-use super::{Cx, Lesson, LessonInfo, Saved};
+use super::{Cx, Lesson, LessonInfo};
 use crate::format::{number, readout};
 use crate::hemisphere;
 use crate::i18n::Tr;
@@ -152,10 +152,6 @@ pub const INFO: LessonInfo = LessonInfo {
 impl Lesson for Irradiance {
     fn info(&self) -> &'static LessonInfo {
         &INFO
-    }
-
-    fn tick(&mut self, ctx: &egui::Context, _cx: Cx) {
-        self.run.tick(ctx, &self.settings, self.settings.per_frame);
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
@@ -367,24 +363,11 @@ impl Lesson for Irradiance {
         );
     }
 
-    fn saved(&mut self) -> Option<&mut dyn Saved> {
-        Some(&mut self.settings)
-    }
-    fn saved_ref(&self) -> Option<&dyn Saved> {
-        Some(&self.settings)
-    }
-    /// Takes samples every frame, as the run button does.
-    fn start_run(&mut self, ctx: &egui::Context) -> bool {
-        self.run.start(ctx, &self.settings);
-        true
-    }
     /// Step 3 draws the samples.
     fn run_from_step(&self) -> Option<usize> {
         Some(2)
     }
-    fn has_run(&self) -> bool {
-        self.run.run().is_some()
-    }
+    super::sampling::sampling_lesson_methods!();
 }
 
 /// Step 4: the running estimate against N, with the exact E dashed.

@@ -19,7 +19,7 @@ pub use settings::Settings;
 
 use super::common::{self, Key, with_legend};
 use super::sampling::{self, Sampled, Samples, SamplingRun};
-use super::{Cx, Lesson, LessonInfo, Saved};
+use super::{Cx, Lesson, LessonInfo};
 use crate::format::readout;
 use crate::hemisphere::{self, Disc};
 use crate::i18n::{Lang, Tr};
@@ -260,10 +260,6 @@ impl Lesson for RectangleLight {
         &INFO
     }
 
-    fn tick(&mut self, ctx: &egui::Context, _cx: Cx) {
-        self.run.tick(ctx, &self.settings, self.settings.per_frame);
-    }
-
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let Some((settings, run)) = self.run.get() else {
             return;
@@ -452,22 +448,9 @@ impl Lesson for RectangleLight {
         );
     }
 
-    fn saved(&mut self) -> Option<&mut dyn Saved> {
-        Some(&mut self.settings)
-    }
-    fn saved_ref(&self) -> Option<&dyn Saved> {
-        Some(&self.settings)
-    }
-    /// Takes samples every frame, as the run button does.
-    fn start_run(&mut self, ctx: &egui::Context) -> bool {
-        self.run.start(ctx, &self.settings);
-        true
-    }
     /// Every step shows the methods' panels.
     fn run_from_step(&self) -> Option<usize> {
         Some(0)
     }
-    fn has_run(&self) -> bool {
-        self.run.get().is_some()
-    }
+    super::sampling::sampling_lesson_methods!();
 }

@@ -23,7 +23,7 @@ use run::{BLOCKER, CELLS, COLORS, LAMP, Mark, Method};
 
 use super::common::{self, Key, with_legend};
 use super::sampling::{self, Sampled, SamplingRun};
-use super::{Cx, Lesson, LessonInfo, Saved};
+use super::{Cx, Lesson, LessonInfo};
 use crate::format::readout;
 use crate::hemisphere::Disc;
 use crate::i18n::{Lang, Tr, method_name};
@@ -259,10 +259,6 @@ impl Lesson for Visibility {
         &INFO
     }
 
-    fn tick(&mut self, ctx: &egui::Context, _cx: Cx) {
-        self.run.tick(ctx, &self.settings, self.settings.per_frame);
-    }
-
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let Some((settings, run)) = self.run.get() else {
             return;
@@ -390,22 +386,9 @@ impl Lesson for Visibility {
         settings_controls(ui, &mut self.settings, lang);
     }
 
-    fn saved(&mut self) -> Option<&mut dyn Saved> {
-        Some(&mut self.settings)
-    }
-    fn saved_ref(&self) -> Option<&dyn Saved> {
-        Some(&self.settings)
-    }
-    /// Takes samples every frame, as the run button does.
-    fn start_run(&mut self, ctx: &egui::Context) -> bool {
-        self.run.start(ctx, &self.settings);
-        true
-    }
     /// Sampling starts with step 3 (directions).
     fn run_from_step(&self) -> Option<usize> {
         Some(2)
     }
-    fn has_run(&self) -> bool {
-        self.run.get().is_some()
-    }
+    super::sampling::sampling_lesson_methods!();
 }
