@@ -4,10 +4,13 @@
 
 use super::*;
 use crate::estimate::estimators::EstimatorKind;
-use crate::geometry::{Disk, Rectangle, Shape, Triangle};
+use crate::geometry::{Disk, Rectangle, Shape, Sphere, Triangle};
 use crate::math::Portable as _;
 use crate::sampling::DirectionSample;
-use crate::sampling::area::{AreaSample, disk_pdf, sample_disk, sample_triangle, triangle_pdf};
+use crate::sampling::area::{
+    AreaSample, disk_pdf, rectangle_pdf, sample_disk, sample_rectangle, sample_sphere,
+    sample_triangle, sphere_pdf, triangle_pdf,
+};
 use crate::sampling::points::PointSet;
 use crate::sampling::warps::{
     Cone, cosine_hemisphere_pdf, sample_cosine_hemisphere, sample_uniform_hemisphere,
@@ -240,6 +243,24 @@ fn area_samplers_pass_and_buggy_ones_fail() {
     );
     let e = check_area_sampler(&off, &rshape, N, 6).expect_err("off the plane");
     assert!(e.message.contains("not on the rectangle"), "{e}");
+}
+
+/// The library's own rectangle and sphere samplers pass the checks a course applies to a
+/// student's (with the triangle and disk ones above): on a tilted rectangle and an
+/// off-centre sphere.
+#[test]
+fn the_library_rectangle_and_sphere_samplers_pass_the_area_checks() {
+    let e1 = DVec3::new(1.0, 0.5, 0.0);
+    let e2 = DVec3::new(-0.25, 0.5, 1.5);
+    let e2 = e2 - e1 * (e1.dot(e2) / e1.length_squared());
+    let rect = Rectangle::new(DVec3::new(0.3, -0.2, 1.0), [e1, 2.0 * e2]).expect("rect");
+    let good = (|u| sample_rectangle(u, &rect), |_x| rectangle_pdf(&rect));
+    let report = check_area_sampler(&good, &rect.into(), N, 7).expect("library rectangle sampler");
+    assert!(report.p_value > 1e-4, "{report:?}");
+    let sphere = Sphere::new(DVec3::new(0.5, -1.0, 2.0), 0.8).expect("sphere");
+    let good = (|u| sample_sphere(u, &sphere), |_x| sphere_pdf(&sphere));
+    let report = check_area_sampler(&good, &sphere.into(), N, 8).expect("library sphere sampler");
+    assert!(report.p_value > 1e-4, "{report:?}");
 }
 
 /// The unit-square scene's lamp and receiver, for the estimator tests.
