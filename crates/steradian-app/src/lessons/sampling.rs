@@ -243,3 +243,26 @@ macro_rules! sampling_lesson_methods {
     };
 }
 pub(crate) use sampling_lesson_methods;
+
+/// `impl Sampled for $lesson` over its `run: SamplingRun<Settings, $run>` and `settings:
+/// Settings` fields (lessons 6, 8 and 11 wrote the same six lines each).
+macro_rules! impl_sampled {
+    ($lesson:ty, $run:ty) => {
+        impl $crate::lessons::sampling::Sampled for $lesson {
+            type Settings = Settings;
+            type Run = $run;
+            fn sampling(
+                &mut self,
+            ) -> (
+                &mut $crate::lessons::sampling::SamplingRun<Settings, $run>,
+                &Settings,
+            ) {
+                (&mut self.run, &self.settings)
+            }
+            fn sampling_run(&self) -> &$crate::lessons::sampling::SamplingRun<Settings, $run> {
+                &self.run
+            }
+        }
+    };
+}
+pub(crate) use impl_sampled;

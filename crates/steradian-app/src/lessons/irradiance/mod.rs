@@ -14,7 +14,7 @@ mod settings;
 
 pub use settings::{ESTIMATORS, Light, Settings};
 
-use super::sampling::{self, Sampled, Samples, SamplingRun};
+use super::sampling::{self, Samples, SamplingRun};
 use super::{Cx, Lesson, LessonInfo};
 use crate::format::{number, readout};
 use crate::hemisphere;
@@ -96,16 +96,7 @@ impl Samples for steradian::Result<Run> {
     }
 }
 
-impl Sampled for Irradiance {
-    type Settings = Settings;
-    type Run = steradian::Result<Run>;
-    fn sampling(&mut self) -> (&mut SamplingRun<Settings, Self::Run>, &Settings) {
-        (&mut self.run, &self.settings)
-    }
-    fn sampling_run(&self) -> &SamplingRun<Settings, Self::Run> {
-        &self.run
-    }
-}
+super::sampling::impl_sampled!(Irradiance, steradian::Result<Run>);
 
 impl Irradiance {
     /// The running estimate (samples taken so far), if the scene is valid.

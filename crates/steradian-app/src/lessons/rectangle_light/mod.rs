@@ -18,7 +18,7 @@ mod settings;
 pub use settings::Settings;
 
 use super::common::{self, Key, with_legend};
-use super::sampling::{self, Sampled, Samples, SamplingRun};
+use super::sampling::{self, Samples, SamplingRun};
 use super::{Cx, Lesson, LessonInfo};
 use crate::format::readout;
 use crate::hemisphere::{self, Disc};
@@ -143,16 +143,7 @@ impl Samples for Run {
     }
 }
 
-impl Sampled for RectangleLight {
-    type Settings = Settings;
-    type Run = Run;
-    fn sampling(&mut self) -> (&mut SamplingRun<Settings, Self::Run>, &Settings) {
-        (&mut self.run, &self.settings)
-    }
-    fn sampling_run(&self) -> &SamplingRun<Settings, Self::Run> {
-        &self.run
-    }
-}
+super::sampling::impl_sampled!(RectangleLight, Run);
 
 impl RectangleLight {
     /// The running estimate of panel `i` (0..4), if its estimator applies.

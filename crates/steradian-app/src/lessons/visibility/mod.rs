@@ -22,7 +22,7 @@ pub use settings::{KINDS, Settings};
 use run::{BLOCKER, CELLS, COLORS, LAMP, Mark, Method};
 
 use super::common::{self, Key, with_legend};
-use super::sampling::{self, Sampled, SamplingRun};
+use super::sampling::{self, SamplingRun};
 use super::{Cx, Lesson, LessonInfo};
 use crate::format::readout;
 use crate::hemisphere::Disc;
@@ -44,16 +44,7 @@ impl Default for Visibility {
     }
 }
 
-impl Sampled for Visibility {
-    type Settings = Settings;
-    type Run = Run;
-    fn sampling(&mut self) -> (&mut SamplingRun<Settings, Self::Run>, &Settings) {
-        (&mut self.run, &self.settings)
-    }
-    fn sampling_run(&self) -> &SamplingRun<Settings, Self::Run> {
-        &self.run
-    }
-}
+super::sampling::impl_sampled!(Visibility, Run);
 
 impl Visibility {
     /// The running estimate of panel `i` (0..4), if its estimator applies.
