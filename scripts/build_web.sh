@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the web app into web/pkg (ignored by git): a release wasm32 build of
+# Builds the web app into web/pkg (ignored by git): a wasm32 build (profile `web`) of
 # crates/steradian-app, wasm-bindgen for the browser, then wasm-opt -Oz from npm's
 # binaryen (Debian's binaryen 108 breaks the module; npm's >= 132 works).
 # With --serve, serves web/ on http://127.0.0.1:${PORT:-8080}/ afterwards.
@@ -21,13 +21,14 @@ if [ "$have" != "$want" ]; then
   cargo install wasm-bindgen-cli --version "$want"
 fi
 
-echo "== cargo build --release --lib -p steradian-app --target wasm32-unknown-unknown"
-cargo build --release --locked --lib -p steradian-app --target wasm32-unknown-unknown
+echo "== cargo build --profile web --lib -p steradian-app --target wasm32-unknown-unknown"
+# The `web` profile: release with fat LTO and one codegen unit (Cargo.toml says why).
+cargo build --profile web --locked --lib -p steradian-app --target wasm32-unknown-unknown
 
 echo "== wasm-bindgen"
 rm -rf web/pkg
 wasm-bindgen --target web --no-typescript --out-dir web/pkg \
-  target/wasm32-unknown-unknown/release/steradian_app.wasm
+  target/wasm32-unknown-unknown/web/steradian_app.wasm
 
 if [ ! -x tests/web/node_modules/.bin/wasm-opt ]; then
   echo "== npm ci (binaryen, playwright-core)"

@@ -30,8 +30,8 @@ cargo test --workspace --locked --no-run
 cargo test --workspace --locked --benches --no-run
 lap "clippy, wasm32: the core without threads"
 cargo clippy --locked -p steradian --no-default-features --lib --target wasm32-unknown-unknown -- -D warnings
-lap "clippy + release build, wasm32: the web app (scripts/build_web.sh then finds it built)"
-cargo build --release --locked --lib -p steradian-app --target wasm32-unknown-unknown
+lap "clippy + web-profile build, wasm32: the web app (scripts/build_web.sh then finds it built)"
+cargo build --profile web --locked --lib -p steradian-app --target wasm32-unknown-unknown
 lap "cargo doc of the core and the CLI (-D warnings)"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p steradian -p steradian-cli --locked
 lap "cargo test (the core without default features: the web build's path)"
