@@ -6,7 +6,8 @@
 // studies inside the page's wasm module and compares every number, bit for bit, with the
 // native CLI (`steradian converge --json --no-timing`) for the same inputs and seed. A
 // third starts the estimator race (`?run`) and checks that the page keeps drawing frames
-// while the race runs in time slices.
+// while the race runs in time slices; a fourth does the same with the picture lesson
+// (`#picture`), whose exact and Monte Carlo images are computed in time slices.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, execSync } from "node:child_process";
@@ -259,7 +260,9 @@ test("wasm and native give bit-identical convergence studies", { timeout: 180_00
   }
 });
 
-test("the race runs in time slices without freezing the page", { timeout: 180_000 }, async () => {
+/** Opens `hash` with `?run` (the desktop's --run) and checks that the page keeps drawing
+ * frames while the lesson's run goes on in time slices, and that its view changes. */
+async function runsInSlices(hash, what) {
   const port = 8000 + Math.floor(Math.random() * 900);
   const server = await serve(port);
   const browser = await chromium.launch({
@@ -271,19 +274,18 @@ test("the race runs in time slices without freezing the page", { timeout: 180_00
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const logs = [];
     page.on("pageerror", (e) => logs.push(`pageerror: ${e}`));
-    // `?run` starts the estimator race at launch (the desktop's --run).
-    await page.goto(`http://127.0.0.1:${port}/index.html?run#estimator-race`);
+    await page.goto(`http://127.0.0.1:${port}/index.html?run#${hash}`);
     let first;
     for (let i = 0; i < 120; i++) {
       first = await canvasStats(page);
       if (first.nonBackground > 0.02 && first.colours > 20) break;
       await page.waitForTimeout(250);
     }
-    assert.ok(first.nonBackground > 0.02, `the race lesson stayed blank\n${logs.join("\n")}`);
-    // While the race runs, the page keeps answering: animation frames keep coming, and no
-    // frame's own work (the app's ui pass: the race's time slice and the layout) waits on
-    // the computation. The browser's drawing is left out of the work figure: SwiftShader
-    // draws a 1280×800 frame of any lesson in 0.3–0.7 s on two cores, race or not.
+    assert.ok(first.nonBackground > 0.02, `the ${what} lesson stayed blank\n${logs.join("\n")}`);
+    // While the run goes on, the page keeps answering: animation frames keep coming, and
+    // no frame's own work (the app's ui pass: the run's time slice and the layout) waits
+    // on the computation. The browser's drawing is left out of the work figure:
+    // SwiftShader draws a 1280×800 frame of any lesson in 0.3–0.7 s on two cores.
     await page.evaluate(() => window.steradian.frame_work_reset());
     const gaps = await page.evaluate(() => new Promise((done) => {
       const t = [];
@@ -298,21 +300,30 @@ test("the race runs in time slices without freezing the page", { timeout: 180_00
     gaps.sort((a, b) => a - b);
     const median = gaps[Math.floor(gaps.length / 2)];
     const max = gaps[gaps.length - 1];
-    console.log(`race running: ${gaps.length} animation frames in 4 s, median gap ${median.toFixed(1)} ms, max ${max.toFixed(1)} ms; ` +
+    console.log(`${what} running: ${gaps.length} animation frames in 4 s, median gap ${median.toFixed(1)} ms, max ${max.toFixed(1)} ms; ` +
       `the app's own work: ${work.frames} frames, longest ${work.max_ms.toFixed(1)} ms`);
-    await page.screenshot({ path: path.join(out, "web-race.png") });
+    await page.screenshot({ path: path.join(out, `web-${hash}.png`) });
     const later = await canvasStats(page);
     let changed = 0;
     for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== later.pixels[i]) changed++;
-    assert.ok(changed > 0, "the race's charts did not change while it ran");
-    // A 12-study race of 10^6 samples takes minutes in wasm; each slice is 8 ms. A frame
-    // that waited on the race would show seconds of work, and a frozen page no frames.
+    assert.ok(changed > 0, `the ${what}'s view did not change while it ran`);
+    // The race (12 studies of 10^6 samples) and the picture (4 estimators over 256²
+    // pixels) take minutes in wasm; each slice is 8 ms. A frame that waited on the run
+    // would show seconds of work, and a frozen page no frames.
     assert.ok(work.frames >= 3, `only ${work.frames} app frames in 4 s: the page froze\n${logs.join("\n")}`);
-    assert.ok(work.max_ms < 250, `a frame's own work took ${work.max_ms} ms: it waited on the race`);
+    assert.ok(work.max_ms < 250, `a frame's own work took ${work.max_ms} ms: it waited on the ${what}`);
     assert.ok(max < 4000, `no animation frame for ${max} ms: the page froze`);
     assert.deepEqual(logs, [], "no page errors");
   } finally {
     await browser.close();
     server.kill();
   }
+}
+
+test("the race runs in time slices without freezing the page", { timeout: 180_000 }, async () => {
+  await runsInSlices("estimator-race", "race");
+});
+
+test("the picture lesson computes its images in time slices without freezing the page", { timeout: 180_000 }, async () => {
+  await runsInSlices("picture", "picture");
 });

@@ -20,12 +20,13 @@ const HALLS: [(f32, f32, f32); 2] = [(1920.0, 1080.0, 2.0), (1280.0, 720.0, 1.6)
 /// The labels of the buttons that start a lesson's run.
 const RUN_BUTTONS: [&str; 4] = ["Старт", "Run", "пуск", "run"];
 /// The lessons whose last step has a run (`Lesson::run_from_step`).
-const RUN_LESSONS: [&str; 5] = [
+const RUN_LESSONS: [&str; 6] = [
     "irradiance",
     "rectangle_light",
     "estimator_race",
     "failures",
     "visibility",
+    "picture",
 ];
 
 #[test]

@@ -17,6 +17,7 @@ pub mod common;
 pub mod failures;
 mod footprint;
 mod irradiance;
+pub mod picture;
 mod plane_angle;
 mod race;
 mod rectangle_light;
@@ -30,6 +31,7 @@ mod visibility;
 pub use failures::Failures;
 pub use footprint::Footprint;
 pub use irradiance::Irradiance;
+pub use picture::Picture;
 pub use plane_angle::PlaneAngle;
 pub use race::{EstimatorRace, RaceConfig, Study as RaceStudy};
 pub use rectangle_light::RectangleLight;
@@ -222,6 +224,7 @@ pub fn registry() -> Vec<Box<dyn Lesson>> {
         Box::<EstimatorRace>::default(),
         Box::<Failures>::default(),
         Box::<Visibility>::default(),
+        Box::<Picture>::default(),
     ]
 }
 

@@ -1,0 +1,292 @@
+//! The picture lesson's work, run without blocking a frame: first the exact image of the
+//! floor (row by row, the core's [`picture::exact_rows`]), then Monte Carlo passes for
+//! every estimator in turn (the core's [`picture::estimate_rows`]). Pass p has
+//! [`pass_spp`]`(p)` samples per pixel (1, 1, 2, 4, …) and its own seed, so that after
+//! pass p an estimator's image is the mean of 2ᵖ samples per pixel; a pass is merged into
+//! the shown image only when all its rows are in, and the image's RMSE against the exact
+//! one is recorded then.
+//!
+//! On the desktop one worker thread takes the items in order (each item a few rows, which
+//! the core spreads over the rayon pool) and sends them over a channel, looking at a stop
+//! flag between items. On the web the items are done one row at a time in time slices on
+//! the UI thread. Every pixel of every pass is a pure function of (scene, floor, seed,
+//! pass, pixel), so both give the same bits.
+
+use std::ops::Range;
+
+use std::sync::Arc;
+use steradian::estimate::estimators::EstimatorKind;
+use steradian::picture::{self, Floor};
+use steradian::scene::Scene;
+use web_time::{Duration, Instant};
+
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::atomic::{AtomicBool, Ordering};
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::mpsc;
+
+/// What to compute: the scene's irradiance over `floor` at `width` × `height` pixels,
+/// exactly and by each of `kinds` up to `max_spp` samples per pixel.
+#[derive(Debug, Clone)]
+pub struct Spec {
+    /// The scene (its receiver is ignored: each pixel is one).
+    pub scene: Scene,
+    /// The floor of receivers.
+    pub floor: Floor,
+    /// Columns (along the floor's first edge).
+    pub width: usize,
+    /// Rows (along the second edge).
+    pub height: usize,
+    /// The estimators, each with its own image.
+    pub kinds: Vec<EstimatorKind>,
+    /// The seed of pass 0; pass p uses `seed + p`.
+    pub seed: u64,
+    /// Samples per pixel of the last pass's image (a power of two).
+    pub max_spp: u32,
+}
+
+/// Samples per pixel of pass `p`: 1 for p = 0, else 2ᵖ⁻¹, so that passes 0..=p hold 2ᵖ.
+#[must_use]
+pub fn pass_spp(p: u32) -> u32 {
+    if p == 0 { 1 } else { 1 << (p - 1).min(30) }
+}
+
+/// The number of passes that reach `max_spp` samples per pixel (log₂ of it, plus one).
+#[must_use]
+pub fn passes(max_spp: u32) -> u32 {
+    max_spp.max(1).ilog2() + 1
+}
+
+/// One piece of work: rows of the exact image, or rows of one pass of one estimator.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Task {
+    /// Exact values.
+    Exact,
+    /// Pass `pass` of estimator `kind` (an index into [`Spec::kinds`]).
+    Pass {
+        /// Index into the spec's estimators.
+        kind: usize,
+        /// The pass.
+        pass: u32,
+    },
+}
+
+/// A finished piece of work: its task, rows and values (row-major) or the core's error.
+#[derive(Debug, Clone)]
+pub struct Done {
+    /// What was computed.
+    pub task: Task,
+    /// The rows it covers.
+    pub rows: Range<usize>,
+    /// The values, `rows.len() × width`, W/m²; or the core's message.
+    pub values: Result<Vec<f64>, String>,
+}
+
+impl Spec {
+    /// The `index`-th piece of work when each piece is `chunk` rows: the exact image's
+    /// rows first, then pass 0 of every estimator, pass 1 of every estimator, …; `None`
+    /// past the end.
+    #[must_use]
+    pub fn item(&self, index: usize, chunk: usize) -> Option<(Task, Range<usize>)> {
+        let per_image = self.height.div_ceil(chunk);
+        let rows = |k: usize| k * chunk..((k + 1) * chunk).min(self.height);
+        if index < per_image {
+            return Some((Task::Exact, rows(index)));
+        }
+        let rest = index - per_image;
+        let image = rest / per_image;
+        let (pass, kind) = (
+            image / self.kinds.len().max(1),
+            image % self.kinds.len().max(1),
+        );
+        if self.kinds.is_empty() || pass >= passes(self.max_spp) as usize {
+            return None;
+        }
+        Some((
+            Task::Pass {
+                kind,
+                pass: pass as u32,
+            },
+            rows(rest % per_image),
+        ))
+    }
+
+    /// The number of pieces of work of `chunk` rows.
+    #[must_use]
+    pub fn items(&self, chunk: usize) -> usize {
+        let per_image = self.height.div_ceil(chunk);
+        per_image * (1 + self.kinds.len() * passes(self.max_spp) as usize)
+    }
+
+    /// Computes one piece of work with the core.
+    #[must_use]
+    pub fn compute(&self, task: &Task, rows: Range<usize>) -> Done {
+        let values = match task {
+            Task::Exact => picture::exact_rows(
+                &self.scene,
+                &self.floor,
+                self.width,
+                self.height,
+                rows.clone(),
+            ),
+            Task::Pass { kind, pass } => picture::estimate_rows(
+                &self.scene,
+                &self.floor,
+                self.width,
+                self.height,
+                self.kinds[*kind],
+                pass_spp(*pass),
+                self.seed.wrapping_add(u64::from(*pass)),
+                rows.clone(),
+            ),
+        };
+        Done {
+            task: task.clone(),
+            rows,
+            values: values.map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// Rows per piece of work on a worker thread (the core splits them over its pool).
+#[cfg(not(target_arch = "wasm32"))]
+const THREAD_CHUNK: usize = 8;
+
+enum Runner {
+    /// Web: items of one row, done in slices of `slice` per poll.
+    Sliced { next: usize, slice: Duration },
+    #[cfg(not(target_arch = "wasm32"))]
+    Threaded {
+        rx: mpsc::Receiver<Done>,
+        cancel: Arc<AtomicBool>,
+        worker: Option<std::thread::JoinHandle<()>>,
+    },
+}
+
+/// The work of one [`Spec`], running.
+pub struct Job {
+    spec: Arc<Spec>,
+    runner: Runner,
+    done_items: usize,
+    total_items: usize,
+    started: Instant,
+    elapsed: Option<Duration>,
+}
+
+impl Job {
+    /// Starts `spec`: on a worker thread when `threads` (desktop only), else in slices of
+    /// `slice` per [`Job::poll`]. `repaint` is called from the worker when items are ready.
+    #[must_use]
+    pub fn start(
+        spec: Spec,
+        threads: bool,
+        slice: Duration,
+        repaint: impl Fn() + Send + Sync + 'static,
+    ) -> Self {
+        let spec = Arc::new(spec);
+        #[cfg(not(target_arch = "wasm32"))]
+        if threads {
+            let total_items = spec.items(THREAD_CHUNK);
+            let cancel = Arc::new(AtomicBool::new(false));
+            let (tx, rx) = mpsc::channel();
+            let (s, c) = (Arc::clone(&spec), Arc::clone(&cancel));
+            let worker = std::thread::spawn(move || {
+                let mut k = 0;
+                while !c.load(Ordering::Relaxed) {
+                    let Some((task, rows)) = s.item(k, THREAD_CHUNK) else {
+                        break;
+                    };
+                    if tx.send(s.compute(&task, rows)).is_err() {
+                        break;
+                    }
+                    repaint();
+                    k += 1;
+                }
+            });
+            return Self {
+                spec,
+                runner: Runner::Threaded {
+                    rx,
+                    cancel,
+                    worker: Some(worker),
+                },
+                done_items: 0,
+                total_items,
+                started: Instant::now(),
+                elapsed: None,
+            };
+        }
+        let _ = (threads, repaint);
+        let total_items = spec.items(1);
+        Self {
+            spec,
+            runner: Runner::Sliced { next: 0, slice },
+            done_items: 0,
+            total_items,
+            started: Instant::now(),
+            elapsed: None,
+        }
+    }
+
+    /// The spec being computed.
+    #[must_use]
+    pub fn spec(&self) -> &Spec {
+        &self.spec
+    }
+
+    /// What finished since the last call, in order; in slice mode, first does one slice
+    /// of work (at least one row).
+    pub fn poll(&mut self) -> Vec<Done> {
+        let out: Vec<Done> = match &mut self.runner {
+            Runner::Sliced { next, slice } => {
+                let t0 = Instant::now();
+                let mut out = Vec::new();
+                while let Some((task, rows)) = self.spec.item(*next, 1) {
+                    out.push(self.spec.compute(&task, rows));
+                    *next += 1;
+                    if t0.elapsed() >= *slice {
+                        break;
+                    }
+                }
+                out
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            Runner::Threaded { rx, .. } => rx.try_iter().collect(),
+        };
+        self.done_items += out.len();
+        if self.elapsed.is_none() && self.is_done() {
+            self.elapsed = Some(self.started.elapsed());
+        }
+        out
+    }
+
+    /// Whether every item is in.
+    #[must_use]
+    pub fn is_done(&self) -> bool {
+        self.done_items >= self.total_items
+    }
+
+    /// Fraction of the items in, in [0, 1].
+    #[must_use]
+    pub fn progress(&self) -> f64 {
+        self.done_items as f64 / self.total_items.max(1) as f64
+    }
+
+    /// Time since the start, frozen when the last item came in.
+    #[must_use]
+    pub fn elapsed(&self) -> Duration {
+        self.elapsed.unwrap_or_else(|| self.started.elapsed())
+    }
+}
+
+impl Drop for Job {
+    fn drop(&mut self) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Runner::Threaded { cancel, worker, .. } = &mut self.runner {
+            cancel.store(true, Ordering::Relaxed);
+            // Not joined: the worker stops after its current item, which sends into a
+            // dropped channel; the UI never waits for it.
+            drop(worker.take());
+        }
+    }
+}
