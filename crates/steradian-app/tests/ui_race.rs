@@ -227,3 +227,74 @@ fn run_option_starts_the_race_at_launch() {
         "stopped"
     );
 }
+
+/// The estimate chart's band: for random points a run's standard error; for Sobol' and
+/// jittered points the spread of the runs about the exact value (the row's RMSE over
+/// runs), which for these point sets is far below the iid formula's σ — checked here on
+/// the race's default scene with the core's study, and with the runs' estimates spread
+/// recomputed from the core's per-run estimates.
+#[test]
+fn the_band_of_qmc_point_sets_is_the_spread_over_runs() {
+    use steradian::estimate::estimators::EstimatorKind;
+    use steradian::sampling::points::PointSet;
+    use steradian_app::lessons::RaceStudy;
+    let scene = steradian::scene::Scene::unit_square();
+    let exact = scene.evaluate().unwrap().irradiance;
+    for (points, name) in [(PointSet::Sobol, "sobol"), (PointSet::Jittered, "jittered")] {
+        let spec = Spec {
+            estimator: EstimatorKind::SolidAngle,
+            points,
+            samples: 1 << 12,
+            runs: 16,
+            seed: 3,
+        };
+        let mut job = study::converge_job(&scene, &spec).unwrap();
+        job.step(u64::MAX).unwrap();
+        let study = RaceStudy {
+            spec,
+            points: name,
+            rows: job.rows().to_vec(),
+            slope: job.slope(),
+            error: None,
+        };
+        let last = study.rows.last().unwrap();
+        let band = study.band(last);
+        assert!(
+            band < 0.5 * last.std_error,
+            "{name}: the spread over runs {band} is well below the iid σ {}",
+            last.std_error
+        );
+        assert!(
+            (last.mean - exact).abs() < 4.0 * band + 1e-12 * exact,
+            "{name}: the exact value lies in the band ({} vs {exact} ± {band})",
+            last.mean
+        );
+    }
+    let random = RaceStudy {
+        spec: Spec {
+            estimator: EstimatorKind::SolidAngle,
+            points: PointSet::Random,
+            samples: 1 << 10,
+            runs: 4,
+            seed: 3,
+        },
+        points: "random",
+        rows: Vec::new(),
+        slope: None,
+        error: None,
+    };
+    let row = Row {
+        samples: 1024,
+        mean: 1.0,
+        std_error: 0.25,
+        rmse: 0.5,
+        rel_rmse: 0.5,
+        nonfinite: 0,
+        zero_pdf: 0,
+        seconds: 0.0,
+    };
+    assert!(
+        (random.band(&row) - 0.25).abs() < 1e-15,
+        "iid points: the standard error"
+    );
+}

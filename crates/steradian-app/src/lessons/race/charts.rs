@@ -94,9 +94,9 @@ impl EstimatorRace {
                         let xs: Vec<f64> =
                             s.rows.iter().map(|r| (r.samples as f64).log10()).collect();
                         let lo: Vec<f64> =
-                            s.rows.iter().map(|r| r.mean - 2.0 * r.std_error).collect();
+                            s.rows.iter().map(|r| r.mean - 2.0 * s.band(r)).collect();
                         let hi: Vec<f64> =
-                            s.rows.iter().map(|r| r.mean + 2.0 * r.std_error).collect();
+                            s.rows.iter().map(|r| r.mean + 2.0 * s.band(r)).collect();
                         if xs.len() > 1 {
                             plot.add(
                                 FilledArea::new("", &xs, &lo, &hi)

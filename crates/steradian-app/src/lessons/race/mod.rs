@@ -96,6 +96,20 @@ pub struct Study {
 }
 
 impl Study {
+    /// The half-width σ of the estimate chart's ±2σ band at `row`: for random points the
+    /// standard error of a run (iid samples); for jittered and Sobol' points, whose
+    /// samples are not independent so that the iid formula overstates the error, the
+    /// spread of the runs about the exact value (the row's RMSE over runs); none for a
+    /// quadrature rule's grid.
+    #[must_use]
+    pub fn band(&self, row: &Row) -> f64 {
+        match self.points {
+            "random" => row.std_error,
+            "grid" => 0.0,
+            _ => row.rmse,
+        }
+    }
+
     /// `estimator · points` with the CLI's ids (messages, exports).
     #[must_use]
     pub fn label(&self) -> String {
@@ -372,12 +386,12 @@ pub const INFO: LessonInfo = LessonInfo {
     formula: "E ≈ (1/N) Σ L cosθ / p(ω);   RMSE ∝ N^(−1/2) … N^(−1)",
     text: Tr::new(
         "Несколько оценщиков Монте-Карло с разными наборами точек считают одну и ту же \
-             освещённость, N растёт вчетверо от уровня к уровню. Слева — оценка с полосой ±2σ одного прогона и точное \
-             значение, справа — ошибка в логарифмическом масштабе с наклоном, ниже — ошибка \
+             освещённость, N растёт вчетверо от уровня к уровню. Слева — оценка с полосой ±2σ (для случайных точек — ст. ошибка прогона, для \
+             стратифицированных и Соболя — разброс прогонов) и точное значение, справа — ошибка в логарифмическом масштабе с наклоном, ниже — ошибка \
              против времени счёта: выигрывает тот, чья кривая ниже и левее.",
         "Several Monte Carlo estimators with different point sets estimate the same \
-             irradiance as N grows fourfold per level. Left: the estimate with the ±2σ band of one run and the \
-             exact value; right: the error on log-log axes with its slope; below: the error \
+             irradiance as N grows fourfold per level. Left: the estimate with its ±2σ band (for random points a run's standard \
+             error, for jittered and Sobol' points the spread over runs) and the exact value; right: the error on log-log axes with its slope; below: the error \
              against compute time — the curve lowest and leftmost wins.",
     ),
     steps: &[
