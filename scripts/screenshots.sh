@@ -20,7 +20,7 @@ sleep 1
 runtime=$(mktemp -d)
 
 lessons=(plane_angle solid_angle small_patch footprint spherical_patch irradiance theta_phi
-  rectangle_light estimator_race failures visibility)
+  rectangle_light estimator_race failures visibility picture)
 status=0
 for id in "${lessons[@]}"; do
   png="$out/$id.png"
@@ -30,6 +30,8 @@ for id in "${lessons[@]}"; do
   extra=(--exit-after-frames 20)
   case $id in
     irradiance | rectangle_light | failures | visibility) extra=(--run --exit-after-frames 90) ;;
+    # The picture's images take a few seconds: its run is shown after more frames.
+    picture) extra=(--run --step 2 --exit-after-frames 400) ;;
   esac
   # The app exits by itself once the PNG is written (status 0) or cannot be (status 1,
   # one line on stderr); the timeout is only a safety net.
