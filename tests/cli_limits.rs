@@ -206,6 +206,38 @@ fn scene_files_that_are_not_small_regular_files_get_one_line() {
     assert!(Scene::from_path(ok).is_ok(), "PathBuf");
 }
 
+/// A file under the size cap that is one long array of numbers (2 million values) is
+/// refused before parsing, in one line, instead of building a parse tree ~95 × its size;
+/// the same with many emitters.
+#[test]
+fn scene_files_with_too_many_values_are_refused_before_parsing() {
+    let dir = tempfile::tempdir().unwrap();
+    let array = dir.path().join("array.toml");
+    let numbers = vec!["1"; 2_000_000].join(",");
+    std::fs::write(&array, format!("title = [{numbers}]\n")).unwrap();
+    assert!(std::fs::metadata(&array).unwrap().len() < MAX_SCENE_BYTES);
+    let run = within(20, ["eval".as_ref(), array.as_os_str()]);
+    refused(
+        &run,
+        "scene: more than 262144 keys and values",
+        "(2000001 found)",
+    );
+    let triangle = "[[emitter]]\nshape = \"triangle\"\n\
+                    vertices = [[0, 0, 1], [1, 0, 1], [0, 1, 1]]\n";
+    let many = dir.path().join("many.toml");
+    let text = format!(
+        "[receiver]\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n{}",
+        triangle.repeat(20_000)
+    );
+    std::fs::write(&many, text).unwrap();
+    let run = within(20, ["eval".as_ref(), many.as_os_str()]);
+    refused(
+        &run,
+        "scene: more than 262144 keys and values",
+        "triangle emitters",
+    );
+}
+
 #[test]
 fn efficiency_is_null_when_the_variance_was_not_measured() {
     let s = square();

@@ -44,8 +44,10 @@
 //! edges = [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0]]
 //! ```
 
+mod budget;
 mod presets;
 mod read;
+pub use budget::MAX_SCENE_ITEMS;
 pub use read::MAX_SCENE_BYTES;
 #[cfg(test)]
 mod tests;

@@ -368,9 +368,11 @@ impl Scene {
     /// [`Error::Syntax`] (`line L, column C: invalid TOML: …`) for text that is not TOML;
     /// otherwise an [`Error::Invalid`] naming the field path: unknown fields, missing
     /// required fields, wrong types, non-finite numbers, degenerate shapes, a receiver on
-    /// an emitter or inside a sphere.
-    ///
+    /// an emitter or inside a sphere; `scene: more than 262144 keys and values …` before
+    /// parsing when the text has more than [`super::MAX_SCENE_ITEMS`] (which bounds the
+    /// parse tree's memory).
     pub fn from_toml_str(text: &str) -> Result<Self> {
+        super::budget::check(text)?;
         let top = Table::parse(text).map_err(|e| Error::Syntax {
             location: line_column(text, e.span().map_or(0, |s| s.start)),
             reason: e.message().split_whitespace().collect::<Vec<_>>().join(" "),
@@ -439,10 +441,10 @@ impl Scene {
     }
 }
 
-/// Largest scene file [`Scene::from_path`] reads: 4 MiB, about 45 000 triangle emitters.
-/// The parse tree takes up to about 95 times the file's size (a file that is one long
-/// array of numbers), so the cap keeps the peak memory of a read below about 0.4 GB
-/// (TESTING.md has the measurements).
+/// Largest scene file [`Scene::from_path`] reads: 4 MiB. Its memory is bounded by the
+/// text and by [`super::MAX_SCENE_ITEMS`] keys and values, checked before parsing (the
+/// parse tree took ~95 times the size of a file that is one long array of numbers);
+/// TESTING.md has the measurements.
 pub const MAX_SCENE_BYTES: u64 = 4 << 20;
 
 /// The UTF-8 text of the regular file at `path`, at most `cap` bytes.
