@@ -1,4 +1,4 @@
-//! The failure gallery's cases (a)–(h) in lecture order: their scenes, seeds and runs, and
+//! The failure gallery's cases (a)–(i) in lecture order: their scenes, seeds and runs, and
 //! the words of each (title, why it fails, axes, reference) in both languages.
 
 use glam::DVec3;
@@ -14,7 +14,7 @@ pub const RUNS: u32 = 8;
 /// The seed of the gallery's studies (and of the pole picture).
 pub const SEED: u64 = 2026;
 
-/// The cases of the gallery, in lecture order (a)–(h).
+/// The cases of the gallery, in lecture order (a)–(i).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Case {
     /// (a) A 10 × 10 light 1e−3 above the receiver: area sampling against solid-angle
@@ -41,11 +41,14 @@ pub enum Case {
     /// (h) The unit square light: midpoint quadrature in (θ, φ) across the light's edge
     /// against jittered solid-angle sampling, relative error against N.
     MidpointEdge,
+    /// (i) The lamp half hidden by a blocker (the `blocker` preset): area sampling without
+    /// the shadow ray against area sampling with it, relative RMSE against N.
+    VisibilityForgotten,
 }
 
 impl Case {
-    /// Every case, (a)–(h).
-    pub const ALL: [Self; 8] = [
+    /// Every case, (a)–(i).
+    pub const ALL: [Self; 9] = [
         Self::CloseLight,
         Self::TinyFarLight,
         Self::Grazing,
@@ -54,6 +57,7 @@ impl Case {
         Self::F32Distance,
         Self::SmallRectangleFallback,
         Self::MidpointEdge,
+        Self::VisibilityForgotten,
     ];
 
     /// A stable name (`close-light`, …), saved with the lesson.
@@ -68,6 +72,7 @@ impl Case {
             Self::F32Distance => "f32-distance",
             Self::SmallRectangleFallback => "small-rectangle-fallback",
             Self::MidpointEdge => "midpoint-edge",
+            Self::VisibilityForgotten => "visibility-forgotten",
         }
     }
 
@@ -100,6 +105,7 @@ impl Case {
                 [DVec3::new(2.0, 0.0, 0.0), DVec3::new(0.0, 0.001, 0.0)],
             )?,
             Self::MidpointEdge => Scene::unit_square(),
+            Self::VisibilityForgotten => Scene::from_toml_str(BLOCKER)?,
             Self::Pole => Scene::new(
                 Receiver::new(DVec3::ZERO, DVec3::Z)?,
                 Some(Sky::new(SkyModel::Uniform, 1.0)?),
@@ -110,6 +116,9 @@ impl Case {
         Ok(Some(scene))
     }
 }
+
+/// The lamp half hidden by a blocker (E = 0.376137 W/m², half the unoccluded 0.752275).
+const BLOCKER: &str = include_str!("../../../../../assets/scenes/blocker.toml");
 
 fn rect_scene(corner: DVec3, edges: [DVec3; 2]) -> steradian::Result<Scene> {
     let receiver = Receiver::new(DVec3::ZERO, DVec3::Z)?;
@@ -147,6 +156,10 @@ pub fn case_title(case: Case, lang: Lang) -> &'static str {
         Case::MidpointEdge => lang.tr(
             "(з) Средние точки на краю источника",
             "(h) Midpoint quadrature on a light's edge",
+        ),
+        Case::VisibilityForgotten => lang.tr(
+            "(и) Интеграл по площади без видимости",
+            "(i) The area form without visibility",
         ),
     }
 }
@@ -217,6 +230,14 @@ pub fn case_why(case: Case, lang: Lang) -> &'static str {
              rule's error jumps and is not monotone in N; stratified solid-angle sampling \
              converges smoothly.",
         ),
+        Case::VisibilityForgotten => lang.tr(
+            "Переход к интегралу по площади верен, только если источник виден целиком: без \
+             луча тени преграда не скрывает ничего, и оценка сходится к сумме частей \
+             (здесь к удвоенному E, отн. ошибка 1); с лучом тени V(p, x) — к верному E.",
+            "The area form holds only when the whole lamp is seen: without the shadow ray \
+             the blocker hides nothing and the estimate converges to the sum of the parts \
+             (here twice E, relative error 1); with the shadow ray V(p, x) to the right E.",
+        ),
     }
 }
 
@@ -228,7 +249,8 @@ pub fn case_axes(case: Case, lang: Lang) -> (&'static str, &'static str) {
         | Case::TinyFarLight
         | Case::Pole
         | Case::SmallRectangleFallback
-        | Case::MidpointEdge => ("N", lang.tr("отн. RMSE", "relative RMSE")),
+        | Case::MidpointEdge
+        | Case::VisibilityForgotten => ("N", lang.tr("отн. RMSE", "relative RMSE")),
         Case::Grazing => (
             lang.tr(
                 "высота центра источника z",

@@ -98,7 +98,11 @@ impl CaseJob {
         let s = Series::new;
         let unit = || Box::new(|_: f64| 1u64) as Box<dyn Fn(f64) -> u64 + Send + Sync>;
         let (series, parts, reference) = match case {
-            Case::CloseLight | Case::TinyFarLight | Case::Pole | Case::MidpointEdge => {
+            Case::CloseLight
+            | Case::TinyFarLight
+            | Case::Pole
+            | Case::MidpointEdge
+            | Case::VisibilityForgotten => {
                 let (bad, good, n, good_points) = match case {
                     Case::CloseLight => (
                         EstimatorKind::Area,
@@ -115,6 +119,12 @@ impl CaseJob {
                     Case::Pole => (
                         EstimatorKind::ThetaPhiNaive,
                         EstimatorKind::ThetaPhi,
+                        1 << 12,
+                        PointSet::Random,
+                    ),
+                    Case::VisibilityForgotten => (
+                        EstimatorKind::AreaNoVisibility,
+                        EstimatorKind::Area,
                         1 << 12,
                         PointSet::Random,
                     ),

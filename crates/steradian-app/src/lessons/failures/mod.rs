@@ -1,4 +1,4 @@
-//! Lesson 10 — where methods fail: a gallery of eight cases, each one click, each showing
+//! Lesson 10 — where methods fail: a gallery of nine cases, each one click, each showing
 //! the method that fails next to the one that does not, with one sentence why. The
 //! cases, their words and their jobs are in this folder (`cases`, `series`, `job`);
 //! every curve point is the core's, computed a bounded number of samples per frame with
@@ -261,8 +261,8 @@ pub const INFO: LessonInfo = LessonInfo {
     id: "failures",
     title: Tr::new("Где методы ломаются", "Where methods fail"),
     figure: Tr::new(
-        "Галерея: восемь случаев, у каждого — метод, который ломается, и метод, который нет",
-        "Gallery: eight cases, each with a method that fails and one that does not",
+        "Галерея: девять случаев, у каждого — метод, который ломается, и метод, который нет",
+        "Gallery: nine cases, each with a method that fails and one that does not",
     ),
     formula: "E = ∫_Ω L cosθ dω",
     text: Tr::new(

@@ -82,6 +82,12 @@ mod cases {
                     }
                     assert!(good < 0.05, "solid angle {good}");
                 }
+                Case::VisibilityForgotten => {
+                    // Without V the area estimate converges to the sum of the parts, twice
+                    // E here (the blocker hides half the lamp): relative error 1.
+                    assert!((bad - 1.0).abs() < 0.1, "area without visibility {bad}");
+                    assert!(good < 0.05, "area with the shadow ray {good}");
+                }
                 Case::MidpointEdge => {
                     let ys: Vec<f64> = job.series()[0].points.iter().map(|p| p[1]).collect();
                     assert!(
