@@ -207,6 +207,12 @@ const DETERMINISM_CASES = [
   ["mixed.toml", "uniform-hemisphere", "random", 2048, 3, 8],
   ["small_triangle.toml", "spherical-triangle-arvo", "sobol", 2048, 3, 9],
   ["rectangle_light.toml", "quadrature-gauss", "grid", 4096, 1, 1],
+  // Occlusion: shadow rays against the blocker, the nearest hit, overlapping lamps.
+  ["blocker.toml", "area", "random", 2048, 3, 10],
+  ["blocker.toml", "cosine-hemisphere", "sobol", 2048, 3, 11],
+  ["blocker.toml", "projected-solid-angle", "random", 1024, 2, 12],
+  ["two_lamps.toml", "solid-angle", "jittered", 1024, 2, 13],
+  ["lamp_under_sky.toml", "mis", "random", 1024, 2, 14],
 ];
 
 test("wasm and native give bit-identical convergence studies", { timeout: 180_000 }, async () => {
