@@ -34,6 +34,8 @@ lap "clippy + web-profile build, wasm32: the web app (scripts/build_web.sh then 
 cargo build --profile web --locked --lib -p steradian-app --target wasm32-unknown-unknown
 lap "cargo doc of the core and the CLI (-D warnings)"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p steradian -p steradian-cli --locked
+lap "the core packaged, and used from a crate outside the workspace (scripts/student_crate.sh)"
+bash scripts/student_crate.sh
 lap "cargo test (the core without default features: the web build's path)"
 cargo test --locked -p steradian --no-default-features --lib
 lap "cargo test --workspace (unit, integration, doc tests)"
