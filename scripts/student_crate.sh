@@ -9,7 +9,9 @@ root=$(pwd)
 
 version=$(awk -F'"' '/^version = / { print $2; exit }' Cargo.toml)
 echo "== cargo package -p steradian (builds the packaged crate on its own)"
-cargo package -p steradian --allow-dirty --offline
+# Offline first (everything is in the local registry cache after the workspace's build);
+# online if the cache lacks something.
+cargo package -p steradian --allow-dirty --offline || cargo package -p steradian --allow-dirty
 pkg=$root/target/package/steradian-$version
 test -f "$pkg/scenes/blocker.toml" || { echo "student_crate: presets missing from the package" >&2; exit 1; }
 
@@ -39,6 +41,7 @@ export CARGO_TARGET_DIR=$root/target/student
 for hw in "$work"/src/bin/hw*.rs; do
   name=$(basename "$hw" .rs)
   echo "== outside crate: cargo run --bin $name"
-  cargo run --quiet --offline --manifest-path "$work/Cargo.toml" --bin "$name"
+  cargo run --quiet --offline --manifest-path "$work/Cargo.toml" --bin "$name" ||
+    cargo run --quiet --manifest-path "$work/Cargo.toml" --bin "$name"
 done
 echo "student_crate: the packaged core built on its own and ran 4 homeworks from outside the workspace"
