@@ -1,9 +1,10 @@
 //! Checks of an area sampler (points on a triangle, polygon, rectangle, disk or sphere)
 //! against its own pdf per unit area: the pdf integrates to 1 over the shape, points lie
 //! on the shape with its unit normal, the returned pdf is the pdf function's, and a χ²
-//! goodness of fit on a histogram over the shape.
+//! goodness of fit on a histogram over the shape; and a two-sample test of one area
+//! sampler against another (the library's) on the same histogram.
 
-use super::chi2::pearson;
+use super::chi2::{pearson, two_sample};
 use super::direction::SamplerReport;
 use super::{ALPHA, CheckFailure, ratio_hint};
 use crate::estimate::quadrature::gauss_legendre;
@@ -332,6 +333,87 @@ pub fn check_area_sampler(
         dof,
         p_value,
     })
+}
+
+/// The histogram of `n` points of `sampler` (random points of `seed`) over the (s, t)
+/// cells of `parts`, m × m per patch; points on no patch go to one extra bin.
+fn area_histogram(
+    sampler: &dyn AreaSampler,
+    parts: &[Patch],
+    m: usize,
+    n: u64,
+    seed: u64,
+) -> Vec<f64> {
+    let mut h = vec![0.0; parts.len() * m * m + 1];
+    for u in PointSet::Random.points(seed).take(n as usize) {
+        let x = sampler.sample(u).point;
+        let cell = parts.iter().enumerate().find_map(|(idx, p)| {
+            p.invert(x).map(|(a, b)| {
+                let i = ((a * m as f64) as usize).min(m - 1);
+                let j = ((b * m as f64) as usize).min(m - 1);
+                (idx * m + i) * m + j
+            })
+        });
+        h[cell.unwrap_or(parts.len() * m * m)] += 1.0;
+    }
+    h
+}
+
+/// The two-sample χ² test of two area samplers of `shape`: `mine` and `reference` (e.g.
+/// the library's sampler of the same distribution) draw `n` points each (independent
+/// seeds from `seed`), binned on the same histogram over the shape's (s, t)
+/// parametrisation (points off the shape in a bin of their own). Fails when p <
+/// [`ALPHA`]; returns the p-value. Unlike [`check_area_sampler`] it needs no pdf: it
+/// tests where the points fall.
+///
+/// ```
+/// use steradian::check::compare_area_samplers;
+/// use steradian::prelude::*;
+/// use steradian::sampling::area::{rectangle_pdf, sample_rectangle};
+/// let r = Rectangle::new(DVec3::ZERO, [DVec3::X, 2.0 * DVec3::Y])?;
+/// let lib = (|u| sample_rectangle(u, &r), |_x| rectangle_pdf(&r));
+/// // The same uniform points with the coordinates swapped: the same distribution.
+/// let mine = (|u: [f64; 2]| sample_rectangle([u[1], u[0]], &r), |_x| rectangle_pdf(&r));
+/// assert!(compare_area_samplers(&mine, &lib, &r.into(), 20_000, 1).is_ok());
+/// # Ok::<(), steradian::Error>(())
+/// ```
+///
+/// # Errors
+/// `two-sample` with the statistic, and how many of your points are off the shape;
+/// n < 1000.
+pub fn compare_area_samplers(
+    mine: &dyn AreaSampler,
+    reference: &dyn AreaSampler,
+    shape: &Shape,
+    n: u64,
+    seed: u64,
+) -> Result<f64, CheckFailure> {
+    if n < 1000 {
+        return Err(CheckFailure::new(
+            "two-sample",
+            format!("n must be at least 1000 (got {n})"),
+        ));
+    }
+    let parts = patches(shape);
+    let m = ((n as f64 / 50.0 / parts.len() as f64).sqrt() as usize).clamp(3, 40);
+    let a = area_histogram(mine, &parts, m, n, seed);
+    let b = area_histogram(reference, &parts, m, n, seed ^ 0x9e37_79b9_7f4a_7c15);
+    let (stat, dof, p) = two_sample(&a, &b);
+    if p < ALPHA {
+        let off = a[a.len() - 1];
+        let off = if off > 0.0 {
+            format!("; {off} of your points are not on the {}", shape.name())
+        } else {
+            String::new()
+        };
+        return Err(CheckFailure::new(
+            "two-sample",
+            format!(
+                "your points and the reference's differ: χ² = {stat:.1} with {dof} dof, p = {p:.2e} < {ALPHA}{off}"
+            ),
+        ));
+    }
+    Ok(p)
 }
 
 /// The χ² failure of an area sampler, with a hint where the points are off.

@@ -31,7 +31,7 @@ mod estimator;
 #[cfg(test)]
 mod tests;
 
-pub use area::{AreaSampler, check_area_sampler};
+pub use area::{AreaSampler, check_area_sampler, compare_area_samplers};
 pub use chi2::{chi2_survival, ln_gamma, regularized_gamma_p, regularized_gamma_q};
 pub use direction::{
     DirectionSampler, Directions, SamplerReport, check_direction_sampler, compare_directions,

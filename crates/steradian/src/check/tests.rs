@@ -246,6 +246,51 @@ fn area_samplers_pass_and_buggy_ones_fail() {
 }
 
 /// The library's own rectangle and sphere samplers pass the checks a course applies to a
+/// The two-sample test of area samplers: the disk's r = R·u (points crowd the centre)
+/// fails against the library's r = R·√u, an equivalent sampler (u₀ and u₁ swapped, the
+/// same uniform distribution) passes, and so does the library against itself.
+#[test]
+fn area_samplers_compared_with_the_library_two_sample() {
+    let disk = Disk::new(DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.0, 1.0), 0.7).expect("disk");
+    let shape: Shape = disk.into();
+    let lib = (|u| sample_disk(u, &disk), |_x| disk_pdf(&disk));
+    let swapped = (
+        |u: [f64; 2]| sample_disk([u[1], u[0]], &disk),
+        |_x| disk_pdf(&disk),
+    );
+    let p = compare_area_samplers(&swapped, &lib, &shape, N, 11).expect("same distribution");
+    assert!(p > 1e-3, "p = {p}");
+    let (a, b) = crate::math::orthonormal_basis(disk.normal());
+    let linear = (
+        |u: [f64; 2]| {
+            let (s, c) = (TAU * u[1]).sin_cos_p();
+            AreaSample {
+                point: disk.center() + disk.radius() * u[0] * (c * a + s * b),
+                normal: disk.normal(),
+                pdf: disk_pdf(&disk),
+            }
+        },
+        |_x| disk_pdf(&disk),
+    );
+    let e = compare_area_samplers(&linear, &lib, &shape, N, 12).expect_err("r = R u");
+    assert_eq!(e.check, "two-sample", "{e}");
+    assert!(e.message.contains("differ"), "{e}");
+    // Points off the shape are counted and named.
+    let rect = Rectangle::new(DVec3::ZERO, [DVec3::X, DVec3::Y]).expect("rectangle");
+    let rshape: Shape = rect.into();
+    let rlib = (|u| sample_rectangle(u, &rect), |_x| rectangle_pdf(&rect));
+    let wide = (
+        |u: [f64; 2]| sample_rectangle([1.2 * u[0], u[1]], &rect),
+        |_x| rectangle_pdf(&rect),
+    );
+    let e = compare_area_samplers(&wide, &rlib, &rshape, N, 13).expect_err("off the edge");
+    assert!(e.message.contains("are not on the rectangle"), "{e}");
+    assert!(
+        compare_area_samplers(&rlib, &rlib, &rshape, 500, 1).is_err(),
+        "n < 1000"
+    );
+}
+
 /// student's (with the triangle and disk ones above): on a tilted rectangle and an
 /// off-centre sphere.
 #[test]
