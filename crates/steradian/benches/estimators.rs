@@ -4,7 +4,7 @@
 //! half hidden by a rectangle: every light sample pays a shadow ray); and the setup.
 //!
 //! Points: 2¹⁶ distinct random points per dimension, so that the branch predictor cannot
-//! learn the hits and misses of a small fixed set (GUIDE §5).
+//! learn the hits and misses of a small fixed set (which would make the per-sample times too good).
 //!
 //! Three layers, measured separately in the same run: `estimator sample` is the scalar
 //! path one sample per call (the reference); `estimator block` is one

@@ -9,7 +9,7 @@
 //! p(i, j) = c + (i + ½)/width · e₁ + (j + ½)/height · e₂
 //!
 //! with normal n, and its value is the irradiance E(p, n) = ∫Ω L V cosθ dω of the
-//! scene's emitters and sky with visibility (GUIDE §3), in W m⁻²: exactly
+//! scene's emitters and sky with visibility ([`crate::visibility`]), in W m⁻²: exactly
 //! ([`exact_image`], [`Scene::evaluate`] per pixel) or as the mean of `spp` samples of
 //! a Monte Carlo estimator ([`estimate_image`]). The scene's own receiver is ignored.
 //!

@@ -4,7 +4,7 @@
 //! The integrand of every estimator is the radiance seen from P in direction ω times
 //! cosθᵢ = n·ω clipped at 0. Along ω only the nearest surface counts: an emitter whose
 //! emitting side faces P gives its Lₑ, an occluder or an emitter's back gives 0, and the
-//! sky L_sky(ω) counts only where ω hits nothing (GUIDE §3). Every shape is bounded once by
+//! sky L_sky(ω) counts only where ω hits nothing ([`crate::visibility`]'s model). Every shape is bounded once by
 //! a cone from P (axis, half-angle); a shape can hide another only where their cones
 //! overlap, so each emitter keeps the ray tests of the shapes whose cones overlap its own
 //! (`blockers`), and the sky those overlapping its cone. Where nothing overlaps the lists

@@ -303,7 +303,7 @@ impl Scene {
         &self.emitters
     }
 
-    /// Evaluates the scene at its receiver, with visibility (GUIDE §3): per emitter the
+    /// Evaluates the scene at its receiver, with visibility (the model of [`crate::visibility`]): per emitter the
     /// unsigned solid angle Ω (sr, [`solid_angle::of_shape`]), the solid angle of its
     /// visible part, its irradiance with everything else removed
     /// ([`radiometry::emitter_irradiance`]) and the irradiance of the part actually seen

@@ -429,7 +429,7 @@ impl Scene {
     /// device such as `/dev/zero`, a folder or a symlink to any of them is refused before
     /// it is opened, so reading never blocks and never reads more than the cap plus one
     /// byte. Memory stays bounded: the text and its parse tree for the largest file
-    /// allowed (TESTING.md gives the measured peak).
+    /// allowed (about 50 MB at most, measured).
     ///
     /// # Errors
     /// An [`Error::Invalid`] naming the path: `PATH: cannot read (…)` when the file cannot
@@ -444,7 +444,7 @@ impl Scene {
 /// Largest scene file [`Scene::from_path`] reads: 4 MiB. Its memory is bounded by the
 /// text and by [`super::MAX_SCENE_ITEMS`] keys and values, checked before parsing (the
 /// parse tree took ~95 times the size of a file that is one long array of numbers);
-/// TESTING.md has the measurements.
+/// a read takes about 50 MB at most (measured).
 pub const MAX_SCENE_BYTES: u64 = 4 << 20;
 
 /// The UTF-8 text of the regular file at `path`, at most `cap` bytes.

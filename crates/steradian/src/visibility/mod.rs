@@ -1,7 +1,7 @@
 //! Exact visibility from the receiver point: the part of each shape that is the nearest
 //! surface along the directions from P, on the unit sphere of directions.
 //!
-//! Model (GUIDE §3): every shape is opaque from both sides; along a direction only the
+//! Model: every shape is opaque from both sides; along a direction only the
 //! nearest surface counts; parts below the receiver's horizon count for nothing.
 //!
 //! Method, per (scene, receiver):

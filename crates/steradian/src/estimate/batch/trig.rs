@@ -1,6 +1,6 @@
 //! Fixed polynomial sine and cosine for the batched kernels: branch-free, no fused
 //! multiply-add, one fixed order of operations, so that native and wasm32 builds give
-//! the same bits (GUIDE: same bits native and wasm) and four lanes vectorise.
+//! the same bits (the crate's rule: the same bits natively and in wasm) and four lanes vectorise.
 
 use std::f64::consts::TAU;
 
