@@ -132,8 +132,8 @@
 //!   from (plane angle, solid angle, the small patch, irradiance, the area form). Its
 //!   figures are named where a function computes one — Fig. 1 the plane angle θ = s/r,
 //!   Fig. 2 the solid angle ω = S/r², Fig. 3 the small patch dA cosθ/r², Fig. 4 the
-//!   footprint a cone cuts from a plane, Fig. 5 the (θ, φ) patch sinθ dθ dφ — and each
-//!   has a compiled-in preset, `Scene::preset("fig3_small_patch")` and so on.
+//!   footprint a cone cuts from a plane, Fig. 5 the (θ, φ) patch sinθ dθ dφ; Figs. 2–5
+//!   have compiled-in presets, `Scene::preset("fig3_small_patch")` and so on.
 //!
 //! ## Traps
 //! * **A one-sided lamp faces along its right-hand normal.** The unit square above a
