@@ -27,6 +27,7 @@ fn covered_fraction(test: &str, scene: SphereScene) -> Option<f64> {
         distance: 5.0,
         fov: 2.0 * (1.2f64 / 5.0).atan(),
         orthographic: true,
+        ..Camera::default()
     });
     let mut h = Harness::builder()
         .with_size(egui::vec2(420.0, 420.0))

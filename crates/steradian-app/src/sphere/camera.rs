@@ -19,6 +19,17 @@ pub struct Camera {
     pub fov: f64,
     /// Orthographic projection (used by tests and for symmetric views).
     pub orthographic: bool,
+    /// The radius of what the view last framed (not saved): when what is drawn grows or
+    /// shrinks (a distance slider), the camera reframes it ([`Camera::frame`]).
+    #[serde(skip)]
+    pub framed: Option<f64>,
+    /// The distance at which the last framed content fills the view (not saved).
+    #[serde(skip)]
+    pub fit: f64,
+    /// Whether the user zoomed since the content last changed size (not saved): then
+    /// [`Camera::distance`] alone is used.
+    #[serde(skip)]
+    pub manual: bool,
 }
 
 impl Default for Camera {
@@ -29,6 +40,9 @@ impl Default for Camera {
             distance: 6.0,
             fov: 0.6,
             orthographic: false,
+            framed: None,
+            fit: 0.0,
+            manual: false,
         }
     }
 }
@@ -53,8 +67,54 @@ impl Camera {
             if (zoom - 1.0).abs() > f32::EPSILON {
                 factor /= f64::from(zoom);
             }
-            self.distance = (self.distance * factor).clamp(1.2, 60.0);
+            if (factor - 1.0).abs() > 1e-12 {
+                // Zoom from what is shown; the saved distance follows the user's zoom.
+                self.distance = (self.view_distance() * factor).clamp(1.2, 600.0);
+                self.manual = true;
+            }
         }
+    }
+
+    /// The eye's distance from the target this frame: the saved [`Camera::distance`], or
+    /// farther when what the view draws would not fit at it (until the user zooms).
+    #[must_use]
+    pub fn view_distance(&self) -> f64 {
+        if self.manual {
+            self.distance
+        } else {
+            self.distance.max(self.fit)
+        }
+    }
+
+    /// The distance at which a ball of radius `bound` around the target just fills the
+    /// view of aspect ratio `aspect` (width / height): `bound / sin(α)` with α the smaller
+    /// half field of view (perspective), `bound / tan(α)` (orthographic).
+    #[must_use]
+    pub fn fit_distance(&self, bound: f64, aspect: f64) -> f64 {
+        let t = (self.fov * 0.5).tan();
+        let alpha = t.min(t * aspect.max(1e-3)).atan();
+        if self.orthographic {
+            bound / alpha.tan()
+        } else {
+            bound / alpha.sin()
+        }
+    }
+
+    /// Frames what the view draws, a ball of radius `bound` around the target: the view
+    /// moves out to [`Camera::fit_distance`] when the saved distance does not show it all,
+    /// and comes back when it shrinks; a change of size by more than 1 % (a distance
+    /// slider) ends a zoom of the user's ([`Camera::manual`]). Nothing saved changes.
+    pub fn frame(&mut self, bound: f64, aspect: f64) {
+        if !(bound.is_finite() && bound > 0.0) {
+            return;
+        }
+        if self.framed.is_none_or(|b| (b - bound).abs() > 0.01 * b) {
+            if self.framed.is_some() {
+                self.manual = false;
+            }
+            self.framed = Some(bound);
+        }
+        self.fit = self.fit_distance(bound, aspect).min(600.0);
     }
 
     /// The eye's orthonormal basis (eye, right, up, forward) around `target`.
@@ -62,7 +122,7 @@ impl Camera {
     pub fn basis(&self, target: DVec3) -> (DVec3, DVec3, DVec3, DVec3) {
         let (sy, cy) = self.yaw.sin_cos();
         let (sp, cp) = self.pitch.sin_cos();
-        let eye = target + self.distance * DVec3::new(cp * cy, cp * sy, sp);
+        let eye = target + self.view_distance() * DVec3::new(cp * cy, cp * sy, sp);
         let fwd = (target - eye).normalize_or(DVec3::NEG_Z);
         let right = fwd.cross(DVec3::Z).normalize_or(DVec3::X);
         let up = right.cross(fwd);
@@ -90,7 +150,7 @@ impl Projector {
         let (eye, right, up, fwd) = camera.basis(target);
         let aspect = f64::from(rect.width().max(1.0)) / f64::from(rect.height().max(1.0));
         let (half_w, half_h) = if camera.orthographic {
-            let h = camera.distance * (camera.fov * 0.5).tan();
+            let h = camera.view_distance() * (camera.fov * 0.5).tan();
             (h * aspect, h)
         } else {
             let h = (camera.fov * 0.5).tan();
@@ -160,5 +220,58 @@ impl Projector {
                 color,
             );
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn inside(cam: &Camera, bound: f64, rect: egui::Rect) -> bool {
+        let proj = Projector::new(cam, DVec3::ZERO, rect);
+        let (_, right, up, _) = cam.basis(DVec3::ZERO);
+        [up, -up, right, -right].iter().all(|d| {
+            proj.project(bound * *d)
+                .is_some_and(|p| rect.expand(0.5).contains(p))
+        })
+    }
+
+    #[test]
+    fn a_growing_scene_is_reframed_and_the_saved_distance_is_left_alone() {
+        let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(800.0, 500.0));
+        let aspect = 1.6;
+        let mut cam = Camera::default();
+        let saved = ron::to_string(&cam).expect("serialises");
+        cam.frame(1.15, aspect);
+        assert!(
+            (cam.view_distance() - 6.0).abs() < 1e-12,
+            "the unit sphere fits at 6"
+        );
+        for bound in [2.0, 3.5, 8.0] {
+            cam.frame(bound, aspect);
+            assert!(cam.view_distance() > 6.0, "moved out for {bound}");
+            assert!(inside(&cam, bound, rect), "a ball of {bound} is on screen");
+        }
+        assert_eq!(
+            ron::to_string(&cam).expect("serialises"),
+            saved,
+            "nothing saved changed"
+        );
+        cam.frame(1.15, aspect);
+        assert!(
+            (cam.view_distance() - 6.0).abs() < 1e-12,
+            "back when it shrinks"
+        );
+    }
+
+    #[test]
+    fn orthographic_views_fit_too() {
+        let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(400.0, 600.0));
+        let mut cam = Camera {
+            orthographic: true,
+            ..Camera::default()
+        };
+        cam.frame(4.0, 400.0 / 600.0);
+        assert!(inside(&cam, 4.0, rect), "a tall view fits the width");
     }
 }

@@ -142,7 +142,9 @@ pub fn show(
     let size = size.unwrap_or_else(|| ui.available_size());
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
     camera.handle(ui, &response);
-    let proj = Projector::new(camera, scene.focus.unwrap_or(scene.center), rect);
+    let target = scene.focus.unwrap_or(scene.center);
+    camera.frame(bound(scene, target), f64::from(rect.aspect_ratio()));
+    let proj = Projector::new(camera, target, rect);
     if gpu {
         let ppp = ui.ctx().pixels_per_point();
         let cb = gpu::Callback {
@@ -173,6 +175,23 @@ pub fn show(
         );
     }
     (response, proj)
+}
+
+/// The radius of a ball around `target` that holds what the view draws: the sphere
+/// with a margin for its labels (1.15 × its radius) and the shape when it is drawn.
+fn bound(scene: &SphereScene, target: DVec3) -> f64 {
+    let sphere = (scene.center - target).length() + 1.15 * scene.radius;
+    let shape = match (&scene.shape, scene.draw_shape) {
+        (Some(Shape::Disk(d)), true) => (d.center() - target).length() + d.radius(),
+        (Some(Shape::Sphere(s)), true) => (s.center() - target).length() + s.radius(),
+        (Some(shape), true) => shape.polygon_vertices().map_or(0.0, |v| {
+            v.iter().map(|p| (*p - target).length()).fold(0.0, f64::max)
+        }),
+        _ => 0.0,
+    };
+    // A shape far beyond the sphere (a footprint on a grazing plane) is shown in part:
+    // the sphere stays readable.
+    sphere.max(shape.min(3.0 * sphere))
 }
 
 /// The vertex count of a polygon the view cannot draw (more than [`MAX_VERTICES`]);
