@@ -6,7 +6,7 @@
 
 use super::chi2::{pearson, two_sample};
 use super::direction::SamplerReport;
-use super::{ALPHA, CheckFailure, ratio_hint};
+use super::{ALPHA, CheckFailure, at_least_1000, ratio_hint};
 use crate::estimate::quadrature::gauss_legendre;
 use crate::geometry::Shape;
 use crate::math::{Portable as _, orthonormal_basis};
@@ -233,12 +233,7 @@ pub fn check_area_sampler(
     n: u64,
     seed: u64,
 ) -> Result<SamplerReport, CheckFailure> {
-    if n < 1000 {
-        return Err(CheckFailure::new(
-            "samples",
-            format!("n must be at least 1000 for a histogram (got {n})"),
-        ));
-    }
+    at_least_1000("samples", n)?;
     let parts = patches(shape);
     let pdf = |x: DVec3| sampler.pdf(x);
     // 1. The pdf integrates to 1.
@@ -388,12 +383,7 @@ pub fn compare_area_samplers(
     n: u64,
     seed: u64,
 ) -> Result<f64, CheckFailure> {
-    if n < 1000 {
-        return Err(CheckFailure::new(
-            "two-sample",
-            format!("n must be at least 1000 (got {n})"),
-        ));
-    }
+    at_least_1000("two-sample", n)?;
     let parts = patches(shape);
     let m = ((n as f64 / 50.0 / parts.len() as f64).sqrt() as usize).clamp(3, 40);
     let a = area_histogram(mine, &parts, m, n, seed);

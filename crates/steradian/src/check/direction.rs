@@ -4,7 +4,7 @@
 //! against another sampler (the library's).
 
 use super::chi2::{pearson, two_sample};
-use super::{ALPHA, CheckFailure, ratio_hint};
+use super::{ALPHA, CheckFailure, at_least_1000, ratio_hint};
 use crate::estimate::quadrature::gauss_legendre;
 use crate::math::Portable as _;
 use crate::sampling::points::PointSet;
@@ -283,12 +283,7 @@ pub fn check_direction_sampler(
     n: u64,
     seed: u64,
 ) -> Result<SamplerReport, CheckFailure> {
-    if n < 1000 {
-        return Err(CheckFailure::new(
-            "samples",
-            format!("n must be at least 1000 for a histogram (got {n})"),
-        ));
-    }
+    at_least_1000("samples", n)?;
     let frame = Frame::from_unit_normal(DVec3::Z);
     let theta_max = domain.theta_max();
     let pdf = |d: DVec3| sampler.pdf(d);
@@ -434,12 +429,7 @@ pub fn compare_directions(
     n: u64,
     seed: u64,
 ) -> Result<f64, CheckFailure> {
-    if n < 1000 {
-        return Err(CheckFailure::new(
-            "two-sample",
-            format!("n must be at least 1000 (got {n})"),
-        ));
-    }
+    at_least_1000("two-sample", n)?;
     let (nt, np) = resolution(n);
     let theta_max = domain.theta_max();
     let hist = |s: &dyn DirectionSampler, seed: u64| {

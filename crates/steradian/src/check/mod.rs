@@ -97,3 +97,15 @@ pub(crate) fn ratio_hint(ratio: f64) -> &'static str {
         ""
     }
 }
+
+/// Refuses fewer than 1000 samples, the least a histogram test can use, as a failure of
+/// `check` (`samples`, `two-sample`, …).
+pub(crate) fn at_least_1000(check: &'static str, n: u64) -> Result<(), CheckFailure> {
+    if n < 1000 {
+        return Err(CheckFailure::new(
+            check,
+            format!("n must be at least 1000 for a histogram (got {n})"),
+        ));
+    }
+    Ok(())
+}

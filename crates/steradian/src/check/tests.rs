@@ -205,18 +205,7 @@ fn area_samplers_pass_and_buggy_ones_fail() {
     let good = (|u| sample_disk(u, &disk), |_x| disk_pdf(&disk));
     check_area_sampler(&good, &dshape, N, 3).expect("library disk sampler");
     // r = R u instead of R √u: too many points near the centre.
-    let (a, b) = crate::math::orthonormal_basis(disk.normal());
-    let linear = (
-        |u: [f64; 2]| {
-            let (s, c) = (TAU * u[1]).sin_cos_p();
-            AreaSample {
-                point: disk.center() + disk.radius() * u[0] * (c * a + s * b),
-                normal: disk.normal(),
-                pdf: disk_pdf(&disk),
-            }
-        },
-        |_x| disk_pdf(&disk),
-    );
+    let linear = linear_disk_sampler(disk);
     let e = check_area_sampler(&linear, &dshape, N, 4).expect_err("r = R u");
     assert_eq!(e.check, "chi2", "{e}");
     assert!(e.message.contains("R·√u"), "{e}");
@@ -246,6 +235,22 @@ fn area_samplers_pass_and_buggy_ones_fail() {
 }
 
 /// The library's own rectangle and sphere samplers pass the checks a course applies to a
+/// A buggy disk sampler: r = R·u instead of R·√u, so points crowd the centre.
+fn linear_disk_sampler(disk: Disk) -> impl AreaSampler {
+    let (a, b) = crate::math::orthonormal_basis(disk.normal());
+    (
+        move |u: [f64; 2]| {
+            let (s, c) = (TAU * u[1]).sin_cos_p();
+            AreaSample {
+                point: disk.center() + disk.radius() * u[0] * (c * a + s * b),
+                normal: disk.normal(),
+                pdf: disk_pdf(&disk),
+            }
+        },
+        move |_x| disk_pdf(&disk),
+    )
+}
+
 /// The two-sample test of area samplers: the disk's r = R·u (points crowd the centre)
 /// fails against the library's r = R·√u, an equivalent sampler (u₀ and u₁ swapped, the
 /// same uniform distribution) passes, and so does the library against itself.
@@ -260,18 +265,7 @@ fn area_samplers_compared_with_the_library_two_sample() {
     );
     let p = compare_area_samplers(&swapped, &lib, &shape, N, 11).expect("same distribution");
     assert!(p > 1e-3, "p = {p}");
-    let (a, b) = crate::math::orthonormal_basis(disk.normal());
-    let linear = (
-        |u: [f64; 2]| {
-            let (s, c) = (TAU * u[1]).sin_cos_p();
-            AreaSample {
-                point: disk.center() + disk.radius() * u[0] * (c * a + s * b),
-                normal: disk.normal(),
-                pdf: disk_pdf(&disk),
-            }
-        },
-        |_x| disk_pdf(&disk),
-    );
+    let linear = linear_disk_sampler(disk);
     let e = compare_area_samplers(&linear, &lib, &shape, N, 12).expect_err("r = R u");
     assert_eq!(e.check, "two-sample", "{e}");
     assert!(e.message.contains("differ"), "{e}");
