@@ -362,7 +362,10 @@ fn the_line_width_setting_widens_every_figure() {
         "small_patch",
         "footprint",
         "spherical_patch",
+        "irradiance",
         "theta_phi",
+        "rectangle_light",
+        "visibility",
     ] {
         let Some(mut h) = harness(&format!("line_width_{lesson}"), lesson) else {
             return;

@@ -185,7 +185,7 @@ impl Lesson for Irradiance {
             &painter,
             DVec3::ZERO,
             1.4 * n,
-            egui::Stroke::new(2.5, Color32::LIGHT_GREEN),
+            egui::Stroke::new(2.5 * cx.line, Color32::LIGHT_GREEN),
         );
         proj.text(&painter, 1.4 * n, "n", Color32::LIGHT_GREEN);
         proj.text(&painter, DVec3::ZERO, "p", text);
@@ -203,20 +203,20 @@ impl Lesson for Irradiance {
                 &painter,
                 DVec3::ZERO,
                 part.dir,
-                egui::Stroke::new(2.5, color),
+                egui::Stroke::new(2.5 * cx.line, color),
             );
             // The foot of ω on the normal: the length cosθ.
             proj.line(
                 &painter,
                 part.dir,
                 part.cos_theta * n,
-                egui::Stroke::new(1.0, Color32::GRAY),
+                egui::Stroke::new(1.0 * cx.line, Color32::GRAY),
             );
             proj.line(
                 &painter,
                 DVec3::ZERO,
                 part.cos_theta * n,
-                egui::Stroke::new(4.0, Color32::from_rgb(255, 140, 30)),
+                egui::Stroke::new(4.0 * cx.line, Color32::from_rgb(255, 140, 30)),
             );
             proj.text(
                 &painter,

@@ -153,7 +153,14 @@ impl RectangleLight {
         m.tracer.is_ok().then_some(m.estimate)
     }
 
-    fn panel(ui: &mut egui::Ui, i: usize, m: &Method, run: &Run, lang: Lang, side: f32) {
+    fn panel(
+        ui: &mut egui::Ui,
+        i: usize,
+        m: &Method,
+        run: &Run,
+        lang: Lang,
+        (side, line): (f32, f32),
+    ) {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
         let painter = ui.painter_at(rect);
         let fg = ui.visuals().text_color();
@@ -172,13 +179,13 @@ impl RectangleLight {
             painter.rect_stroke(
                 area,
                 2.0,
-                Stroke::new(1.5, Color32::from_rgb(250, 230, 120)),
+                Stroke::new(1.5 * line, Color32::from_rgb(250, 230, 120)),
                 egui::StrokeKind::Middle,
             );
             for mark in &m.marks {
                 if let SampleMark::Uv([u, v], c) = mark {
                     let q = egui::pos2(area.left() + w * *u as f32, area.top() + h * *v as f32);
-                    painter.circle_filled(q, 2.0, *c);
+                    painter.circle_filled(q, 2.0 * line, *c);
                 }
             }
             let _ = lang;
@@ -193,14 +200,14 @@ impl RectangleLight {
                 &painter,
                 DVec3::ZERO,
                 &[c, c + e1, c + e1 + e2, c + e2],
-                Stroke::new(1.5, Color32::from_rgb(250, 230, 120)),
+                Stroke::new(1.5 * line, Color32::from_rgb(250, 230, 120)),
             );
         }
         for mark in &m.marks {
             if let SampleMark::Dir(d, c) = mark
                 && let Some(q) = disc.to_screen(*d)
             {
-                painter.circle_filled(q, 1.8, *c);
+                painter.circle_filled(q, 1.8 * line, *c);
             }
         }
     }
@@ -266,7 +273,7 @@ impl Lesson for RectangleLight {
                         egui::RichText::new(panel_name(i, kinds[i], cx.lang)).color(COLORS[i]),
                     );
                     match &m.tracer {
-                        Ok(_) => Self::panel(ui, i, m, run, cx.lang, side),
+                        Ok(_) => Self::panel(ui, i, m, run, cx.lang, (side, cx.line)),
                         Err(e) => {
                             ui.colored_label(ui.visuals().error_fg_color, e.to_string());
                         }

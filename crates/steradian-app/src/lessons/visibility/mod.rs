@@ -7,7 +7,7 @@
 //! area with and without the shadow ray, solid angle) against the core's exact E with
 //! visibility and its sum of the parts.
 
-use eframe::egui::{self, Color32, Stroke};
+use eframe::egui::{self, Stroke};
 use egui_plot::{HLine, Line, Plot, PlotPoints};
 use glam::DVec3;
 use steradian::estimate::trace::RunningEstimate;
@@ -56,7 +56,7 @@ impl Visibility {
 
     /// The projected hemisphere: the visible part of the lamp (bright), its hidden part
     /// (dim), the blocker, the sky; the outlines of lamp and blocker.
-    fn scene_panel(ui: &mut egui::Ui, run: &Run, side: f32, blocker: bool) {
+    fn scene_panel(ui: &mut egui::Ui, run: &Run, (side, line): (f32, f32), blocker: bool) {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
         let painter = ui.painter_at(rect);
         let disc = Disc::new(rect, DVec3::Z);
@@ -78,27 +78,32 @@ impl Visibility {
             }
         }
         if let Some(r) = &run.lamp {
-            outline(&disc, &painter, r, LAMP);
+            outline(&disc, &painter, r, Stroke::new(1.5 * line, LAMP));
         }
         if blocker && let Some(Shape::Rectangle(b)) = &run.blocker {
-            outline(&disc, &painter, b, BLOCKER);
+            outline(&disc, &painter, b, Stroke::new(1.5 * line, BLOCKER));
         }
     }
 
-    fn panel(ui: &mut egui::Ui, i: usize, m: &Method, run: &Run, side: f32) {
+    fn panel(ui: &mut egui::Ui, i: usize, m: &Method, run: &Run, (side, line): (f32, f32)) {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
         let painter = ui.painter_at(rect);
         if i == 1 || i == 2 {
             let area = rect.shrink(0.05 * side);
             painter.rect_filled(area, 2.0, LAMP.gamma_multiply(0.15));
-            painter.rect_stroke(area, 2.0, Stroke::new(1.5, LAMP), egui::StrokeKind::Middle);
+            painter.rect_stroke(
+                area,
+                2.0,
+                Stroke::new(1.5 * line, LAMP),
+                egui::StrokeKind::Middle,
+            );
             for mark in &m.marks {
                 if let Mark::Uv([u, v], c) = mark {
                     let q = egui::pos2(
                         area.left() + area.width() * *u as f32,
                         area.top() + area.height() * *v as f32,
                     );
-                    painter.circle_filled(q, 2.0, *c);
+                    painter.circle_filled(q, 2.0 * line, *c);
                 }
             }
             return;
@@ -106,16 +111,16 @@ impl Visibility {
         let disc = Disc::new(rect, DVec3::Z);
         disc.background(&painter, ui.visuals().text_color());
         if let Some(r) = &run.lamp {
-            outline(&disc, &painter, r, LAMP);
+            outline(&disc, &painter, r, Stroke::new(1.5 * line, LAMP));
         }
         if let Some(Shape::Rectangle(b)) = &run.blocker {
-            outline(&disc, &painter, b, BLOCKER);
+            outline(&disc, &painter, b, Stroke::new(1.5 * line, BLOCKER));
         }
         for mark in &m.marks {
             if let Mark::Dir(d, c) = mark
                 && let Some(q) = disc.to_screen(*d)
             {
-                painter.circle_filled(q, 1.8, *c);
+                painter.circle_filled(q, 1.8 * line, *c);
             }
         }
     }
@@ -190,14 +195,14 @@ fn settings_controls(ui: &mut egui::Ui, s: &mut Settings, lang: Lang) {
 }
 
 /// The outline of rectangle `r` on the projected hemisphere.
-fn outline(disc: &Disc, painter: &egui::Painter, r: &Rectangle, colour: Color32) {
+fn outline(disc: &Disc, painter: &egui::Painter, r: &Rectangle, stroke: Stroke) {
     let c = r.corner();
     let [e1, e2] = r.edges();
     disc.outline(
         painter,
         DVec3::ZERO,
         &[c, c + e1, c + e1 + e2, c + e2],
-        Stroke::new(1.5, colour),
+        stroke,
     );
 }
 
@@ -262,7 +267,7 @@ impl Lesson for Visibility {
             ui.vertical(|ui| {
                 ui.set_width(side);
                 ui.label(lang.tr("что видит P", "what P sees"));
-                Self::scene_panel(ui, run, side, cx.step >= 1);
+                Self::scene_panel(ui, run, (side, cx.line), cx.step >= 1);
             });
             for (i, m) in run.methods.iter().enumerate().take(shown) {
                 ui.vertical(|ui| {
@@ -272,7 +277,7 @@ impl Lesson for Visibility {
                             .color(COLORS[i]),
                     );
                     match &m.tracer {
-                        Ok(_) => Self::panel(ui, i, m, run, side),
+                        Ok(_) => Self::panel(ui, i, m, run, (side, cx.line)),
                         Err(e) => {
                             ui.colored_label(ui.visuals().error_fg_color, e.to_string());
                         }
