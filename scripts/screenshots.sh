@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Opens the desktop app in a real X window (Xvfb; software Vulkan via lavapipe) once per
 # lesson, saves a PNG of each, and checks that each PNG exists and is not blank.
-# Usage: scripts/screenshots.sh [OUT_DIR]   (default target/screenshots)
+# Usage: scripts/screenshots.sh [OUT_DIR]   (default target/screenshots; STERADIAN_APP_BIN
+# names a binary to use instead of building the release one)
 # Needs: xvfb, mesa-vulkan-drivers, libvulkan1 (apt); builds the app in release.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,8 +10,14 @@ out=${1:-target/screenshots}
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 
-cargo build --release -p steradian-app --bin steradian-app
-bin=target/release/steradian-app
+# STERADIAN_APP_BIN: a binary built already (e.g. target/debug/steradian-app, which
+# `cargo test` leaves), instead of the release build.
+if [ -n "${STERADIAN_APP_BIN:-}" ]; then
+  bin=$STERADIAN_APP_BIN
+else
+  cargo build --release -p steradian-app --bin steradian-app
+  bin=target/release/steradian-app
+fi
 
 display=:$((90 + RANDOM % 9))
 Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
@@ -32,6 +39,7 @@ for id in "${lessons[@]}"; do
     irradiance | rectangle_light | failures | visibility) extra=(--run --exit-after-frames 90) ;;
     # The picture's images take a few seconds: its run is shown after more frames.
     picture) extra=(--run --step 2 --exit-after-frames 400) ;;
+    estimator_race) extra=(--run --exit-after-frames 400) ;;
   esac
   # The app exits by itself once the PNG is written (status 0) or cannot be (status 1,
   # one line on stderr); the timeout is only a safety net.

@@ -294,7 +294,7 @@ pub const INFO: LessonInfo = LessonInfo {
         "Раздел 3. Тот же интеграл в каждом пикселе",
         "Section 3. The same integral at every pixel",
     ),
-    formula: "E(p, n) = ∫_Ω L V cosθ dω  for every p on the floor",
+    formula: "E(p, n) = ∫_Ω L V cosθ dω,   p = c + s e₁ + t e₂ (s, t ∈ [0, 1])",
     text: Tr::new(
         "Рендерер считает тот же интеграл освещённости в каждом пикселе. Точное \
              изображение (с полутенью) сравнивается с оценками Монте-Карло: выборка по \
