@@ -99,7 +99,15 @@ pub fn unit(field: &str, v: DVec3) -> Result<DVec3> {
 /// [`unit`] without the error: `None` for a zero or non-finite `v`. Unlike
 /// `DVec3::try_normalize`, whose squared length underflows below ~1e-154 and overflows
 /// above ~1e154, it gives a unit vector for every finite non-zero `v`.
+///
+/// Fast path: where |v|² lies in [1e-200, 1e200] (|v| between 1e-100 and 1e100, so that
+/// squaring neither underflows nor overflows), v · (1/√|v|²): one division and a square
+/// root instead of six divisions (the rescaled form, kept for the rest of the range).
 pub(crate) fn try_unit(v: DVec3) -> Option<DVec3> {
+    let l2 = v.length_squared();
+    if (1e-200..=1e200).contains(&l2) {
+        return Some(v * (1.0 / l2.sqrt()));
+    }
     if !v.is_finite() {
         return None;
     }

@@ -80,3 +80,31 @@ fn rejects_bad_inputs_with_field_names() {
         "non-planar quad"
     );
 }
+
+#[test]
+fn try_unit_is_unit_and_parallel_on_both_of_its_paths() {
+    // Order-1 vectors take the one-division fast path, 1e±120 the rescaled one; both
+    // give a unit vector along v (independent check: the rescaled form written here).
+    let dirs = [
+        DVec3::new(0.3, -0.7, 0.2),
+        DVec3::new(1.0, 1e-9, -2.0),
+        DVec3::new(-5.0, 4.0, 3.0),
+    ];
+    for d in dirs {
+        for scale in [1e-300, 1e-120, 1e-90, 1e-3, 1.0, 7.0, 1e90, 1e120, 1e300] {
+            let v = d * scale;
+            let u = try_unit(v).expect("non-zero");
+            assert!(
+                (u.length() - 1.0).abs() < 4e-16,
+                "{v}: |u| = {}",
+                u.length()
+            );
+            let m = v.abs().max_element();
+            let w = (v / m) / (v / m).length();
+            assert!((u - w).length() < 4e-16, "{v}: {u} vs {w}");
+        }
+    }
+    assert_eq!(try_unit(DVec3::ZERO), None);
+    assert_eq!(try_unit(DVec3::new(f64::NAN, 0.0, 1.0)), None);
+    assert_eq!(try_unit(DVec3::new(f64::INFINITY, 0.0, 1.0)), None);
+}
