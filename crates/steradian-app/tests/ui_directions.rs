@@ -554,3 +554,60 @@ fn visibility_readouts_are_the_core_values_and_the_area_form_without_v_is_wrong(
     h.run();
     assert_visibility_readouts(&mut h, 300);
 }
+
+/// A preset from the Scene menu feeds the rectangle-light lesson: with the blocker preset
+/// its exact E is the preset's E with visibility (half the open square's, from the core's
+/// closed form), every estimator runs on it, area sampling with the shadow ray lands on
+/// that E, and "back to the rectangle" restores the sliders' light.
+#[test]
+fn a_preset_from_the_menu_feeds_the_rectangle_light_lesson() {
+    // A tall window, so that the side panel's last button is on screen to be clicked.
+    let options = Options {
+        lesson: Some("rectangle_light".to_owned()),
+        fresh: true,
+        step: Some(3),
+        ..Options::default()
+    };
+    let Some(mut h) = gpu::app_sized(
+        "rectangle_light_preset",
+        options,
+        eframe::egui::vec2(1280.0, 1600.0),
+    ) else {
+        return;
+    };
+    h.run();
+    let (name, text) = steradian_app::presets::PRESETS
+        .iter()
+        .find(|(n, _)| *n == "blocker")
+        .expect("the blocker preset");
+    h.state_mut().load_preset(name, text);
+    h.run();
+    assert_eq!(
+        h.state().lesson().id(),
+        "rectangle_light",
+        "the lesson keeps it"
+    );
+    let preset = steradian::scene::Scene::from_toml_str(text).expect("preset");
+    let e = preset.evaluate().expect("E").irradiance;
+    let s = 0.5 / 1.25f64.sqrt();
+    assert!(
+        (e - 2.0 * s * s.atan()).abs() < 1e-12,
+        "half the unit square: {e}"
+    );
+    assert_label(&h, &readout_text("точное E", &ok(e), "Вт/м²"));
+    rectangle(&mut h).take(4096);
+    h.run();
+    let area = rectangle(&mut h)
+        .estimate(1)
+        .expect("area sampling applies");
+    assert!(
+        (area.mean() - e).abs() < 4.5 * area.std_error(),
+        "area with the shadow ray: {} ± {} vs {e}",
+        area.mean(),
+        area.std_error()
+    );
+    h.get_by_label("вернуть прямоугольник").click();
+    h.run();
+    let open = rectangle(&mut h).settings.scene().expect("scene");
+    assert!(open.occluders().is_empty(), "the sliders' rectangle alone");
+}

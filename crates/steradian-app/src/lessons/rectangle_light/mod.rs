@@ -81,9 +81,19 @@ impl Run {
     fn new(s: &Settings) -> Self {
         Self {
             exact: s.scene().and_then(|sc| sc.evaluate().map(|e| e.irradiance)),
-            rect: match s.params().shape() {
-                Ok(Shape::Rectangle(r)) => Some(r),
-                _ => None,
+            rect: if s.scene_toml.is_some() {
+                // A menu scene: the area panel shows its first rectangle lamp.
+                s.scene().ok().and_then(|sc| {
+                    sc.emitters().iter().find_map(|e| match e.shape() {
+                        Shape::Rectangle(r) => Some(*r),
+                        _ => None,
+                    })
+                })
+            } else {
+                match s.params().shape() {
+                    Ok(Shape::Rectangle(r)) => Some(r),
+                    _ => None,
+                }
             },
             methods: (0..4)
                 .map(|i| Method {
@@ -412,25 +422,25 @@ impl Lesson for RectangleLight {
         }
         ui.separator();
         let s = &mut self.settings;
-        ui.add(
-            egui::Slider::new(&mut s.width, 0.05..=4.0)
-                .logarithmic(true)
-                .text(lang.tr("ширина", "width")),
-        );
-        ui.add(
-            egui::Slider::new(&mut s.depth, 0.05..=4.0)
-                .logarithmic(true)
-                .text(lang.tr("глубина", "depth")),
-        );
-        ui.add(
-            egui::Slider::new(&mut s.height, 0.1..=5.0)
-                .logarithmic(true)
-                .text(lang.tr("высота", "height")),
-        );
-        ui.add(
-            egui::Slider::new(&mut s.tilt_deg, -80.0..=80.0).text(lang.tr("наклон, °", "tilt, °")),
-        );
-        ui.add(egui::Slider::new(&mut s.offset, -3.0..=3.0).text(lang.tr("смещение", "offset")));
+        if s.scene_toml.is_some() {
+            let name = if s.scene_name.is_empty() {
+                lang.tr("из файла", "from a file")
+            } else {
+                s.scene_name.as_str()
+            };
+            ui.label(format!(
+                "{}: {name}",
+                lang.tr("сцена из меню", "scene from the menu")
+            ));
+            if ui
+                .button(lang.tr("вернуть прямоугольник", "back to the rectangle"))
+                .clicked()
+            {
+                s.scene_toml = None;
+            }
+        } else {
+            rectangle_controls(ui, s, lang);
+        }
         ui.checkbox(
             &mut s.cosine,
             lang.tr(
@@ -450,5 +460,36 @@ impl Lesson for RectangleLight {
     fn run_from_step(&self) -> Option<usize> {
         Some(0)
     }
+    /// A scene from the Scene menu (a lamp under a sky, a blocker, overlapping lamps…):
+    /// the four estimators sample it instead of the sliders' rectangle.
+    fn apply_scene(&mut self, name: &str, scene: &steradian::scene::Scene) -> bool {
+        self.settings.scene_toml = Some(scene.to_toml_string());
+        name.clone_into(&mut self.settings.scene_name);
+        true
+    }
+    fn scene(&self) -> Option<steradian::Result<steradian::scene::Scene>> {
+        Some(self.settings.scene())
+    }
     super::sampling::sampling_lesson_methods!();
+}
+
+/// The sliders of the rectangle: size, height, tilt and offset.
+fn rectangle_controls(ui: &mut egui::Ui, s: &mut Settings, lang: Lang) {
+    ui.add(
+        egui::Slider::new(&mut s.width, 0.05..=4.0)
+            .logarithmic(true)
+            .text(lang.tr("ширина", "width")),
+    );
+    ui.add(
+        egui::Slider::new(&mut s.depth, 0.05..=4.0)
+            .logarithmic(true)
+            .text(lang.tr("глубина", "depth")),
+    );
+    ui.add(
+        egui::Slider::new(&mut s.height, 0.1..=5.0)
+            .logarithmic(true)
+            .text(lang.tr("высота", "height")),
+    );
+    ui.add(egui::Slider::new(&mut s.tilt_deg, -80.0..=80.0).text(lang.tr("наклон, °", "tilt, °")));
+    ui.add(egui::Slider::new(&mut s.offset, -3.0..=3.0).text(lang.tr("смещение", "offset")));
 }

@@ -1,5 +1,6 @@
-//! The rectangle-light lesson's inputs: the light's size, height, tilt and offset, the
-//! hemisphere sampling of panel 1 and the run, and the core scene and tracers they make.
+//! The rectangle-light lesson's inputs: the light's size, height, tilt and offset (or a
+//! scene from the Scene menu), the hemisphere sampling of panel 1 and the run, and the
+//! core scene and tracers they make.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -37,6 +38,11 @@ pub struct Settings {
     pub samples: u64,
     /// Samples of each estimator per frame while running.
     pub per_frame: u32,
+    /// A scene from the Scene menu as TOML (a preset with a blocker, a sky, several
+    /// lamps…), sampled instead of the sliders' rectangle; `None`: the sliders' light.
+    pub scene_toml: Option<String>,
+    /// The name of the preset in `scene_toml` ("" for a loaded file).
+    pub scene_name: String,
 }
 
 impl Default for Settings {
@@ -52,6 +58,8 @@ impl Default for Settings {
             seed: 1,
             samples: 1024,
             per_frame: 16,
+            scene_toml: None,
+            scene_name: String::new(),
         }
     }
 }
@@ -70,11 +78,15 @@ impl Settings {
         }
     }
 
-    /// The core scene: receiver at the origin facing +Z, the rectangle light, L = 1.
+    /// The core scene: the Scene menu's scene when one was given, else the receiver at
+    /// the origin facing +Z under the sliders' rectangle light, L = 1.
     ///
     /// # Errors
     /// The core's error.
     pub fn scene(&self) -> steradian::Result<Scene> {
+        if let Some(text) = &self.scene_toml {
+            return Scene::from_toml_str(text);
+        }
         let light = Emitter::new(self.params().shape()?, 1.0, true)?;
         Scene::new(Receiver::new(DVec3::ZERO, DVec3::Z)?, None, vec![light])
     }
