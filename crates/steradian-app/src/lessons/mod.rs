@@ -14,9 +14,13 @@ use steradian::scene::Scene;
 use crate::i18n::{Lang, Tr};
 
 pub mod common;
+#[cfg(test)]
+mod doubling_example;
 pub mod failures;
 mod footprint;
 mod irradiance;
+#[cfg(test)]
+mod kit_example_tests;
 pub mod picture;
 mod plane_angle;
 mod race;
