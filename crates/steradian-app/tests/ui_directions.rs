@@ -555,40 +555,53 @@ fn visibility_readouts_are_the_core_values_and_the_area_form_without_v_is_wrong(
     assert_visibility_readouts(&mut h, 300);
 }
 
+/// The app on `lesson` at `step` in a tall window (so that the side panel's last button is
+/// on screen to be clicked), with the preset `preset` loaded from the Scene menu; and the
+/// preset's exact E (the core's evaluation).
+fn with_preset(
+    test: &str,
+    lesson: &str,
+    step: usize,
+    preset: &str,
+) -> Option<(Harness<'static, SteradianApp>, f64)> {
+    let options = Options {
+        lesson: Some(lesson.to_owned()),
+        fresh: true,
+        step: Some(step),
+        ..Options::default()
+    };
+    let mut h = gpu::app_sized(test, options, eframe::egui::vec2(1280.0, 1600.0))?;
+    h.run();
+    let (name, text) = steradian_app::presets::PRESETS
+        .iter()
+        .find(|(n, _)| *n == preset)
+        .expect("the preset");
+    h.state_mut().load_preset(name, text);
+    h.run();
+    assert_eq!(
+        h.state().lesson().id(),
+        lesson,
+        "the lesson keeps the scene"
+    );
+    let e = steradian::scene::Scene::from_toml_str(text)
+        .expect("preset")
+        .evaluate()
+        .expect("E")
+        .irradiance;
+    assert_label(&h, &readout_text("точное E", &ok(e), "Вт/м²"));
+    Some((h, e))
+}
+
 /// A preset from the Scene menu feeds the rectangle-light lesson: with the blocker preset
 /// its exact E is the preset's E with visibility (half the open square's, from the core's
 /// closed form), every estimator runs on it, area sampling with the shadow ray lands on
 /// that E, and "back to the rectangle" restores the sliders' light.
 #[test]
 fn a_preset_from_the_menu_feeds_the_rectangle_light_lesson() {
-    // A tall window, so that the side panel's last button is on screen to be clicked.
-    let options = Options {
-        lesson: Some("rectangle_light".to_owned()),
-        fresh: true,
-        step: Some(3),
-        ..Options::default()
-    };
-    let Some(mut h) = gpu::app_sized(
-        "rectangle_light_preset",
-        options,
-        eframe::egui::vec2(1280.0, 1600.0),
-    ) else {
+    let Some((mut h, e)) = with_preset("rectangle_light_preset", "rectangle_light", 3, "blocker")
+    else {
         return;
     };
-    h.run();
-    let (name, text) = steradian_app::presets::PRESETS
-        .iter()
-        .find(|(n, _)| *n == "blocker")
-        .expect("the blocker preset");
-    h.state_mut().load_preset(name, text);
-    h.run();
-    assert_eq!(
-        h.state().lesson().id(),
-        "rectangle_light",
-        "the lesson keeps it"
-    );
-    let preset = steradian::scene::Scene::from_toml_str(text).expect("preset");
-    let e = preset.evaluate().expect("E").irradiance;
     let s = 0.5 / 1.25f64.sqrt();
     assert!(
         (e - 2.0 * s * s.atan()).abs() < 1e-12,
@@ -610,4 +623,31 @@ fn a_preset_from_the_menu_feeds_the_rectangle_light_lesson() {
     h.run();
     let open = rectangle(&mut h).settings.scene().expect("scene");
     assert!(open.occluders().is_empty(), "the sliders' rectangle alone");
+}
+
+/// A preset from the Scene menu feeds the irradiance lesson: with the lamp under a sky
+/// its exact E is the preset's (the core's evaluation), cosine-hemisphere sampling of that
+/// scene lands on it, and "back to the lesson's scene" restores the lesson's own.
+#[test]
+fn a_preset_from_the_menu_feeds_the_irradiance_lesson() {
+    let Some((mut h, e)) = with_preset("irradiance_preset", "irradiance", 2, "lamp_under_sky")
+    else {
+        return;
+    };
+    irradiance(&mut h).take(1024);
+    h.run();
+    let est = irradiance(&mut h).estimate().expect("sampled");
+    assert_eq!(est.count(), 1024);
+    assert!(
+        (est.mean() - e).abs() < 4.5 * est.std_error(),
+        "cosine hemisphere: {} ± {} vs {e}",
+        est.mean(),
+        est.std_error()
+    );
+    h.get_by_label("вернуть свою сцену").click();
+    h.run();
+    assert!(
+        irradiance(&mut h).settings.scene_toml.is_none(),
+        "the lesson's own scene again"
+    );
 }

@@ -201,6 +201,29 @@ pub fn sorted(values: &[f64]) -> Vec<f64> {
     v
 }
 
+/// The side panel's row of a lesson that sampled a scene from the Scene menu: which
+/// scene (`name`, "" for a loaded file) and a button (`back`) that returns to the
+/// lesson's own scene by clearing `scene_toml`.
+pub fn menu_scene_row(
+    ui: &mut egui::Ui,
+    lang: crate::i18n::Lang,
+    (scene_toml, name): (&mut Option<String>, &str),
+    back: &str,
+) {
+    let name = if name.is_empty() {
+        lang.tr("из файла", "from a file")
+    } else {
+        name
+    };
+    ui.label(format!(
+        "{}: {name}",
+        lang.tr("сцена из меню", "scene from the menu")
+    ));
+    if ui.button(back).clicked() {
+        *scene_toml = None;
+    }
+}
+
 /// Saves an image as PNG; `Ok("saved PATH")` for the status line.
 ///
 /// # Errors

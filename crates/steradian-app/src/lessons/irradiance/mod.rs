@@ -146,8 +146,7 @@ impl Lesson for Irradiance {
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
-        let n = self.settings.normal();
-        let shape = self.settings.light.params().and_then(|p| p.shape().ok());
+        let (center, n, shape) = self.settings.view_parts();
         let run = match self.run.run() {
             Some(Ok(run)) => Some(run),
             _ => None,
@@ -164,8 +163,11 @@ impl Lesson for Irradiance {
         } else {
             None
         };
-        let focus = shape.as_ref().map(|s| 0.4 * sphere::anchor(s));
+        let focus = shape
+            .as_ref()
+            .map(|s| center + 0.4 * (sphere::anchor(s) - center));
         let scene = SphereScene {
+            center,
             horizon: Some(n),
             shape,
             focus,
@@ -317,27 +319,11 @@ impl Lesson for Irradiance {
         }
         ui.separator();
         let s = &mut self.settings;
-        ui.add(
-            egui::Slider::new(&mut s.tilt_deg, -80.0..=80.0)
-                .text(lang.tr("наклон n, °", "tilt of n, °")),
-        );
-        egui::ComboBox::from_label(lang.tr("источник", "emitter"))
-            .selected_text(s.light.name(lang))
-            .show_ui(ui, |ui| {
-                for l in Light::ALL {
-                    ui.selectable_value(&mut s.light, l, l.name(lang));
-                }
-            });
-        if s.light != Light::None {
-            ui.add(
-                egui::Slider::new(&mut s.light_radiance, 0.0..=5.0)
-                    .text(lang.tr("L источника", "L of the emitter")),
-            );
-        }
-        ui.checkbox(&mut s.sky, lang.tr("небо", "sky"));
-        if s.sky {
-            ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L0"));
-            ui.checkbox(&mut s.sky_cos, lang.tr("L = L0 cosθ", "L = L0 cosθ"));
+        if s.scene_toml.is_some() {
+            let back = lang.tr("вернуть свою сцену", "back to the lesson's scene");
+            super::common::menu_scene_row(ui, lang, (&mut s.scene_toml, &s.scene_name), back);
+        } else {
+            scene_controls(ui, s, lang);
         }
         egui::ComboBox::from_label(lang.tr("оценка", "estimator"))
             .selected_text(crate::i18n::method_name(s.kind(), lang))
@@ -358,7 +344,43 @@ impl Lesson for Irradiance {
     fn run_from_step(&self) -> Option<usize> {
         Some(2)
     }
+    /// A scene from the Scene menu (a lamp under a sky, a blocker, a window, a sun…):
+    /// the hemisphere estimators sample it instead of the lesson's own scene.
+    fn apply_scene(&mut self, name: &str, scene: &steradian::scene::Scene) -> bool {
+        self.settings.scene_toml = Some(scene.to_toml_string());
+        name.clone_into(&mut self.settings.scene_name);
+        true
+    }
+    fn scene(&self) -> Option<steradian::Result<steradian::scene::Scene>> {
+        Some(self.settings.scene())
+    }
     super::sampling::sampling_lesson_methods!();
+}
+
+/// The receiver tilt, the emitter and the sky.
+fn scene_controls(ui: &mut egui::Ui, s: &mut Settings, lang: crate::i18n::Lang) {
+    ui.add(
+        egui::Slider::new(&mut s.tilt_deg, -80.0..=80.0)
+            .text(lang.tr("наклон n, °", "tilt of n, °")),
+    );
+    egui::ComboBox::from_label(lang.tr("источник", "emitter"))
+        .selected_text(s.light.name(lang))
+        .show_ui(ui, |ui| {
+            for l in Light::ALL {
+                ui.selectable_value(&mut s.light, l, l.name(lang));
+            }
+        });
+    if s.light != Light::None {
+        ui.add(
+            egui::Slider::new(&mut s.light_radiance, 0.0..=5.0)
+                .text(lang.tr("L источника", "L of the emitter")),
+        );
+    }
+    ui.checkbox(&mut s.sky, lang.tr("небо", "sky"));
+    if s.sky {
+        ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L0"));
+        ui.checkbox(&mut s.sky_cos, lang.tr("L = L0 cosθ", "L = L0 cosθ"));
+    }
 }
 
 /// Step 4: the running estimate against N, with the exact E dashed.

@@ -1,11 +1,12 @@
-//! The irradiance lesson's inputs: receiver tilt, sky, the emitter over the receiver, the
-//! estimator and the run, and the core scene and tracer they make.
+//! The irradiance lesson's inputs: receiver tilt, sky, the emitter over the receiver (or a
+//! scene from the Scene menu), the estimator and the run, and the core scene and tracer
+//! they make.
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use steradian::estimate::estimators::EstimatorKind;
 use steradian::estimate::trace::Tracer;
-use steradian::geometry::Receiver;
+use steradian::geometry::{Receiver, Shape};
 use steradian::radiometry::{Emitter, Sky, SkyModel};
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
@@ -98,6 +99,11 @@ pub struct Settings {
     pub samples: u64,
     /// Samples taken per frame while running.
     pub per_frame: u32,
+    /// A scene from the Scene menu as TOML (its receiver, sky, lamps and blockers),
+    /// sampled instead of the controls' scene; `None`: the controls' scene.
+    pub scene_toml: Option<String>,
+    /// The name of the preset in `scene_toml` ("" for a loaded file).
+    pub scene_name: String,
 }
 
 impl Default for Settings {
@@ -114,6 +120,8 @@ impl Default for Settings {
             seed: 1,
             samples: 1024,
             per_frame: 4,
+            scene_toml: None,
+            scene_name: String::new(),
         }
     }
 }
@@ -124,6 +132,24 @@ impl Settings {
     pub fn normal(&self) -> DVec3 {
         let t = self.tilt_deg.to_radians();
         DVec3::new(t.sin(), 0.0, t.cos())
+    }
+
+    /// What the sphere view draws: the receiver point, its normal and the first lamp's
+    /// shape (the controls' emitter, or the menu scene's first emitter).
+    #[must_use]
+    pub fn view_parts(&self) -> (DVec3, DVec3, Option<Shape>) {
+        if self.scene_toml.is_some() {
+            return match self.scene() {
+                Ok(sc) => (
+                    sc.receiver().point(),
+                    sc.receiver().normal(),
+                    sc.emitters().first().map(|e| e.shape().clone()),
+                ),
+                Err(_) => (DVec3::ZERO, DVec3::Z, None),
+            };
+        }
+        let shape = self.light.params().and_then(|p| p.shape().ok());
+        (DVec3::ZERO, self.normal(), shape)
     }
 
     /// The estimator chosen.
@@ -143,6 +169,9 @@ impl Settings {
     /// # Errors
     /// The core's error for invalid values.
     pub fn scene(&self) -> steradian::Result<Scene> {
+        if let Some(text) = &self.scene_toml {
+            return Scene::from_toml_str(text);
+        }
         let receiver = Receiver::new(DVec3::ZERO, self.normal())?;
         let sky = if self.sky {
             let model = if self.sky_cos {

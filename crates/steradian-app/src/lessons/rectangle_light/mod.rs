@@ -423,21 +423,8 @@ impl Lesson for RectangleLight {
         ui.separator();
         let s = &mut self.settings;
         if s.scene_toml.is_some() {
-            let name = if s.scene_name.is_empty() {
-                lang.tr("из файла", "from a file")
-            } else {
-                s.scene_name.as_str()
-            };
-            ui.label(format!(
-                "{}: {name}",
-                lang.tr("сцена из меню", "scene from the menu")
-            ));
-            if ui
-                .button(lang.tr("вернуть прямоугольник", "back to the rectangle"))
-                .clicked()
-            {
-                s.scene_toml = None;
-            }
+            let back = lang.tr("вернуть прямоугольник", "back to the rectangle");
+            super::common::menu_scene_row(ui, lang, (&mut s.scene_toml, &s.scene_name), back);
         } else {
             rectangle_controls(ui, s, lang);
         }
