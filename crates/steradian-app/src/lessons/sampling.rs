@@ -266,3 +266,21 @@ macro_rules! impl_sampled {
     };
 }
 pub(crate) use impl_sampled;
+
+/// The `Lesson` methods of a sampling lesson whose settings can carry a scene from the
+/// Scene menu (`settings.scene_toml`, `settings.scene_name`, and `settings.scene()` that
+/// prefers it): `apply_scene` keeps the scene's TOML and name, `scene` is the settings'
+/// scene (lessons 6 and 8).
+macro_rules! menu_scene_methods {
+    () => {
+        fn apply_scene(&mut self, name: &str, scene: &steradian::scene::Scene) -> bool {
+            self.settings.scene_toml = Some(scene.to_toml_string());
+            name.clone_into(&mut self.settings.scene_name);
+            true
+        }
+        fn scene(&self) -> Option<steradian::Result<steradian::scene::Scene>> {
+            Some(self.settings.scene())
+        }
+    };
+}
+pub(crate) use menu_scene_methods;

@@ -344,16 +344,8 @@ impl Lesson for Irradiance {
     fn run_from_step(&self) -> Option<usize> {
         Some(2)
     }
-    /// A scene from the Scene menu (a lamp under a sky, a blocker, a window, a sun…):
-    /// the hemisphere estimators sample it instead of the lesson's own scene.
-    fn apply_scene(&mut self, name: &str, scene: &steradian::scene::Scene) -> bool {
-        self.settings.scene_toml = Some(scene.to_toml_string());
-        name.clone_into(&mut self.settings.scene_name);
-        true
-    }
-    fn scene(&self) -> Option<steradian::Result<steradian::scene::Scene>> {
-        Some(self.settings.scene())
-    }
+    // A scene from the Scene menu is sampled instead of the lesson's own.
+    super::sampling::menu_scene_methods!();
     super::sampling::sampling_lesson_methods!();
 }
 

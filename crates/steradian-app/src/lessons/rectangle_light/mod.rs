@@ -447,16 +447,8 @@ impl Lesson for RectangleLight {
     fn run_from_step(&self) -> Option<usize> {
         Some(0)
     }
-    /// A scene from the Scene menu (a lamp under a sky, a blocker, overlapping lamps…):
-    /// the four estimators sample it instead of the sliders' rectangle.
-    fn apply_scene(&mut self, name: &str, scene: &steradian::scene::Scene) -> bool {
-        self.settings.scene_toml = Some(scene.to_toml_string());
-        name.clone_into(&mut self.settings.scene_name);
-        true
-    }
-    fn scene(&self) -> Option<steradian::Result<steradian::scene::Scene>> {
-        Some(self.settings.scene())
-    }
+    // A scene from the Scene menu is sampled instead of the lesson's own.
+    super::sampling::menu_scene_methods!();
     super::sampling::sampling_lesson_methods!();
 }
 
