@@ -422,6 +422,7 @@ impl eframe::App for SteradianApp {
         }
         crate::format::start_readout_log(&ctx);
         crate::format::set_language(&ctx, self.settings.lang);
+        crate::format::set_line_width(&ctx, cx.line);
         lessons::common::clear_legend_log(&ctx);
         self.panels(ui, cx);
 

@@ -67,6 +67,22 @@ pub fn language(ctx: &egui::Context) -> crate::i18n::Lang {
     ctx.data(|d| d.get_temp(lang_id())).unwrap_or_default()
 }
 
+fn line_id() -> egui::Id {
+    egui::Id::unique("steradian_line_width")
+}
+
+/// Sets the width multiplier of figure lines ([`crate::lessons::Cx::line`]) for the plots
+/// drawn this frame (the app, each frame).
+pub fn set_line_width(ctx: &egui::Context, factor: f32) {
+    ctx.data_mut(|d| d.insert_temp(line_id(), factor));
+}
+
+/// The width multiplier [`set_line_width`] set (1 before it is set).
+#[must_use]
+pub fn line_width(ctx: &egui::Context) -> f32 {
+    ctx.data(|d| d.get_temp(line_id())).unwrap_or(1.0)
+}
+
 /// One readout line as a lesson showed it this frame.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ReadoutLine {

@@ -224,6 +224,13 @@ pub fn menu_scene_row(
     }
 }
 
+/// The width of a plot's curves: 1.5 points × the View menu's line width
+/// ([`crate::format::line_width`]).
+#[must_use]
+pub fn plot_width(ui: &egui::Ui) -> f32 {
+    1.5 * crate::format::line_width(ui.ctx())
+}
+
 /// Saves an image as PNG; `Ok("saved PATH")` for the status line.
 ///
 /// # Errors

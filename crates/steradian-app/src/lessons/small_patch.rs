@@ -116,6 +116,7 @@ impl Lesson for SmallPatch {
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lw = crate::lessons::common::plot_width(ui);
         let shape = self.params().shape().ok();
         let scene = SphereScene {
             shape: shape.clone(),
@@ -175,12 +176,14 @@ impl Lesson for SmallPatch {
                         let guide = vec![*first, [0.3, first[1] + 2.0 * (0.3 - first[0])]];
                         plot.line(
                             Line::new("(s/r)²", PlotPoints::from(guide))
+                                .width(lw)
                                 .color(Color32::GRAY)
                                 .style(egui_plot::LineStyle::dashed_loose()),
                         );
                     }
                     plot.line(
                         Line::new(cx.lang.tr("ошибка", "error"), PlotPoints::from(curve))
+                            .width(lw)
                             .color(Color32::from_rgb(255, 140, 30)),
                     );
                     if let Some(h) = here {

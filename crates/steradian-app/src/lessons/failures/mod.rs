@@ -118,6 +118,7 @@ impl Failures {
     /// The pole picture of case (d): the top views of uniform (θ, φ) and of uniform
     /// hemisphere directions, from the core.
     fn pole_picture(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lw = crate::lessons::common::plot_width(ui);
         let pts = self
             .pole
             .get_or_insert_with(|| steradian::estimate::gallery::pole_points(POLE_POINTS, SEED))
@@ -142,7 +143,9 @@ impl Failures {
                     .allow_scroll(false)
                     .show(ui, |p| {
                         p.line(
-                            Line::new("", PlotPoints::from(circle.clone())).color(Color32::GRAY),
+                            Line::new("", PlotPoints::from(circle.clone()))
+                                .width(lw)
+                                .color(Color32::GRAY),
                         );
                         p.points(
                             egui_plot::Points::new(name, v.to_vec())
@@ -182,6 +185,7 @@ impl Failures {
     }
 
     fn plot(&self, ui: &mut egui::Ui, cx: Cx) {
+        let lw = crate::lessons::common::plot_width(ui);
         let case = self.case();
         let (log_x, log_y) = case.log_axes();
         let (xl, yl) = case_axes(case, cx.lang);
@@ -246,7 +250,7 @@ impl Failures {
                     p.line(
                         Line::new(s.id.label(cx.lang), PlotPoints::from(pts))
                             .color(*colour)
-                            .width(2.0),
+                            .width(lw * 4.0 / 3.0),
                     );
                 }
             })

@@ -378,6 +378,7 @@ fn scene_controls(ui: &mut egui::Ui, s: &mut Settings, lang: crate::i18n::Lang) 
 /// Step 4: the running estimate against N, with the exact E dashed.
 fn running_plot(ui: &mut egui::Ui, r: &Run, lang: crate::i18n::Lang) {
     use crate::lessons::common::{Key, Mark, with_legend};
+    let lw = crate::lessons::common::plot_width(ui);
     let exact = r.exact.as_ref().ok().copied();
     let samples = r.tracer.len() as f64;
     let (exact_colour, estimate_colour) = (Color32::LIGHT_GREEN, Color32::from_rgb(255, 140, 30));
@@ -408,6 +409,7 @@ fn running_plot(ui: &mut egui::Ui, r: &Run, lang: crate::i18n::Lang) {
                             lang.tr("точное E", "exact E"),
                             PlotPoints::from(vec![[0.0, e], [samples, e]]),
                         )
+                        .width(lw)
                         .color(exact_colour)
                         .style(egui_plot::LineStyle::dashed_loose()),
                     );
@@ -417,6 +419,7 @@ fn running_plot(ui: &mut egui::Ui, r: &Run, lang: crate::i18n::Lang) {
                         lang.tr("оценка", "estimate"),
                         PlotPoints::from(r.history.clone()),
                     )
+                    .width(lw)
                     .color(estimate_colour),
                 );
             })

@@ -238,6 +238,7 @@ impl Picture {
     }
 
     fn rmse_plot(ui: &mut egui::Ui, images: &Images, lang: Lang, side: f32) {
+        let lw = crate::lessons::common::plot_width(ui);
         let keys: Vec<Key> = images
             .estimated
             .iter()
@@ -263,6 +264,7 @@ impl Picture {
                             let pts = common::log_points(e.rmse.iter().map(|p| (p[0], p[1])));
                             plot.line(
                                 Line::new(method_name(e.kind, lang), PlotPoints::from(pts))
+                                    .width(lw)
                                     .color(c),
                             );
                         }

@@ -75,6 +75,7 @@ impl EstimatorRace {
         lang: Lang,
         size: egui::Vec2,
     ) -> egui::Rect {
+        let lw = crate::lessons::common::plot_width(ui);
         let reference = self.reference.as_ref().ok().copied();
         ui.scope(|ui| {
             chart("race_estimate", size)
@@ -108,6 +109,7 @@ impl EstimatorRace {
                             xs.iter().zip(&s.rows).map(|(x, r)| [*x, r.mean]).collect();
                         plot.line(
                             Line::new(s.title(lang), PlotPoints::from(pts))
+                                .width(lw)
                                 .color(c)
                                 .style(style_of(s.points)),
                         );
@@ -124,6 +126,7 @@ impl EstimatorRace {
         lang: Lang,
         size: egui::Vec2,
     ) -> egui::Rect {
+        let lw = crate::lessons::common::plot_width(ui);
         let guide_from = self
             .studies
             .iter()
@@ -150,6 +153,7 @@ impl EstimatorRace {
                                         [x_end, y0 - k * (x_end - x0)],
                                     ]),
                                 )
+                                .width(lw)
                                 .color(Color32::GRAY)
                                 .style(style),
                             );
@@ -162,6 +166,7 @@ impl EstimatorRace {
                         let pts = log_points(s.rows.iter().map(|r| (r.samples as f64, r.rmse)));
                         plot.line(
                             Line::new(format!("{}{slope}", s.title(lang)), PlotPoints::from(pts))
+                                .width(lw)
                                 .color(self.color(i))
                                 .style(style_of(s.points)),
                         );
@@ -178,6 +183,7 @@ impl EstimatorRace {
         lang: Lang,
         size: egui::Vec2,
     ) -> egui::Rect {
+        let lw = crate::lessons::common::plot_width(ui);
         ui.scope(|ui| {
             chart("race_speed", size)
                 .x_axis_label(lang.tr("время счёта, с", "compute time, s"))
@@ -190,6 +196,7 @@ impl EstimatorRace {
                         let pts = log_points(t.into_iter().zip(s.rows.iter().map(|r| r.rmse)));
                         plot.line(
                             Line::new(s.title(lang), PlotPoints::from(pts))
+                                .width(lw)
                                 .color(self.color(i))
                                 .style(style_of(s.points)),
                         );

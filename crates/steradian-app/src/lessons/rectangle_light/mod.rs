@@ -269,6 +269,7 @@ impl Lesson for RectangleLight {
     }
 
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
+        let lw = crate::lessons::common::plot_width(ui);
         let Some((settings, run)) = self.run.get() else {
             return;
         };
@@ -331,6 +332,7 @@ impl Lesson for RectangleLight {
                                     crate::i18n::method_name(kinds[i], cx.lang),
                                     PlotPoints::from(m.history.clone()),
                                 )
+                                .width(lw)
                                 .color(COLORS[i]),
                             );
                         }

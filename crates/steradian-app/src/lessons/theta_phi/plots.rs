@@ -40,6 +40,7 @@ impl ThetaPhi {
     /// The sums themselves against the number of cells, with π L₀ and the limit 2π L₀ of
     /// the sum without sinθ (both from the core).
     pub(super) fn sum_plot(ui: &mut egui::Ui, cache: &Cache, levels: &[ThetaPhiLevel], cx: Cx) {
+        let lw = crate::lessons::common::plot_width(ui);
         let Ok(g) = &cache.grid else {
             return;
         };
@@ -81,6 +82,7 @@ impl ThetaPhi {
                             name.to_owned(),
                             PlotPoints::from(vec![[0.0, y], [x_end, y]]),
                         )
+                        .width(lw)
                         .color(Color32::GRAY)
                         .style(egui_plot::LineStyle::dashed_loose())
                     };
@@ -89,11 +91,14 @@ impl ThetaPhi {
                         plot.line(hline("2π L₀", limit));
                         plot.line(
                             Line::new(without, PlotPoints::from(pts(|l| l.naive_sum)))
+                                .width(lw)
                                 .color(orange),
                         );
                     }
                     plot.line(
-                        Line::new(with_sin, PlotPoints::from(pts(|l| l.midpoint_sum))).color(blue),
+                        Line::new(with_sin, PlotPoints::from(pts(|l| l.midpoint_sum)))
+                            .width(lw)
+                            .color(blue),
                     );
                 })
                 .response
@@ -107,6 +112,7 @@ impl ThetaPhi {
         here: Option<[f64; 2]>,
         cx: Cx,
     ) {
+        let lw = crate::lessons::common::plot_width(ui);
         let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
             levels
                 .iter()
@@ -146,11 +152,18 @@ impl ThetaPhi {
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     plot.line(
-                        Line::new(midpoint, PlotPoints::from(pts(|l| l.midpoint))).color(blue),
+                        Line::new(midpoint, PlotPoints::from(pts(|l| l.midpoint)))
+                            .width(lw)
+                            .color(blue),
                     );
-                    plot.line(Line::new(naive, PlotPoints::from(pts(|l| l.naive))).color(orange));
+                    plot.line(
+                        Line::new(naive, PlotPoints::from(pts(|l| l.naive)))
+                            .width(lw)
+                            .color(orange),
+                    );
                     plot.line(
                         Line::new("Gauss–Legendre", PlotPoints::from(pts(|l| l.gauss)))
+                            .width(lw)
                             .color(green),
                     );
                     if let Some(h) = here {

@@ -126,6 +126,7 @@ impl Visibility {
     }
 
     fn convergence(ui: &mut egui::Ui, settings: &Settings, run: &Run, lang: Lang) {
+        let lw = crate::lessons::common::plot_width(ui);
         let keys: Vec<Key> = KINDS
             .iter()
             .zip(COLORS)
@@ -161,6 +162,7 @@ impl Visibility {
                                 method_name(KINDS[i], lang),
                                 PlotPoints::from(m.history.clone()),
                             )
+                            .width(lw)
                             .color(COLORS[i]),
                         );
                     }
