@@ -6,6 +6,7 @@
 use steradian::estimate::estimators::EstimatorKind;
 
 use super::job::{Done, Task, pass_spp};
+use crate::lessons::common::{percentile, sorted};
 
 /// One estimator's image.
 #[derive(Debug, Clone)]
@@ -22,6 +23,9 @@ pub struct Estimated {
     pub rmse: Vec<[f64; 2]>,
     /// The core's first error for this estimator (e.g. it does not apply to the scene).
     pub error: Option<String>,
+    /// The 99th percentile of |estimate − exact| over the pixels (W/m²), computed when a
+    /// pass is merged (not every frame); `None` before the first.
+    pub error_p99: Option<f64>,
 }
 
 impl Estimated {
@@ -98,6 +102,7 @@ impl Images {
                     pass: (vec![f64::NAN; n], 0),
                     rmse: Vec::new(),
                     error: None,
+                    error_p99: None,
                 })
                 .collect(),
             generation: 0,
@@ -150,6 +155,11 @@ impl Images {
                     if let Some(r) = r {
                         est.rmse.push([f64::from(est.spp), r]);
                     }
+                    let errors: Vec<f64> = (0..self.exact.len())
+                        .map(|k| (est.mean(k) - self.exact[k]).abs())
+                        .filter(|d| d.is_finite())
+                        .collect();
+                    est.error_p99 = percentile(&sorted(&errors), 0.99);
                     self.generation += 1;
                 }
             }

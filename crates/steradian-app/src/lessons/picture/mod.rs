@@ -163,17 +163,12 @@ impl Picture {
 }
 
 /// The symmetric scale of the error images of `which`: the largest 99th percentile of
-/// |estimate − exact| among them (W/m²), so that a few outliers do not wash it out.
+/// |estimate − exact| among them (W/m², kept by [`Images`] per merged pass), so that a few
+/// outliers do not wash it out.
 fn error_scale(images: &Images, which: &[usize]) -> f64 {
     which
         .iter()
-        .filter_map(|&i| {
-            let v: Vec<f64> = (0..images.exact.len())
-                .map(|k| images.error(i, k).abs())
-                .filter(|d| d.is_finite())
-                .collect();
-            common::percentile(&common::sorted(&v), 0.99)
-        })
+        .filter_map(|&i| images.estimated.get(i).and_then(|e| e.error_p99))
         .fold(0.0, f64::max)
 }
 
