@@ -136,6 +136,21 @@ impl<S: Clone + PartialEq, R: Samples> SamplingRun<S, R> {
     }
 }
 
+/// Appends (log₁₀ N, log₁₀ |relative error|) of `est` against `exact` to a convergence
+/// plot's `history`; nothing without a reference or while the error is 0.
+pub fn push_history(
+    history: &mut Vec<[f64; 2]>,
+    est: &steradian::estimate::trace::RunningEstimate,
+    exact: Option<f64>,
+) {
+    if let Some(e) = exact {
+        let rel = est.relative_error(e).abs();
+        if rel > 0.0 {
+            history.push([(est.count() as f64).log10(), rel.log10()]);
+        }
+    }
+}
+
 /// A lesson with a [`SamplingRun`]: taking samples, starting over and the running state
 /// from the run and the lesson's settings (the lesson gives the two; the rest is here).
 pub trait Sampled {

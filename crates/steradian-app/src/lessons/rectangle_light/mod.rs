@@ -139,13 +139,7 @@ impl Samples for Run {
                     };
                     m.marks.push(mark);
                 }
-                if let Some(e) = exact {
-                    let rel = m.estimate.relative_error(e).abs();
-                    if rel > 0.0 {
-                        m.history
-                            .push([(m.estimate.count() as f64).log10(), rel.log10()]);
-                    }
-                }
+                sampling::push_history(&mut m.history, &m.estimate, exact);
             }
             done &= m.estimate.count() >= t.len();
         }

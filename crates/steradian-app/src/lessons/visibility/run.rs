@@ -11,7 +11,7 @@ use steradian::sampling::area::invert_rectangle;
 
 use super::settings::{self, Exact, KINDS, Settings};
 use crate::hemisphere;
-use crate::lessons::sampling::Samples;
+use crate::lessons::sampling::{self, Samples};
 
 /// A lamp direction or point the blocker hides, and a hemisphere direction that hits it.
 pub const BLOCKED: Color32 = Color32::from_rgb(230, 70, 70);
@@ -162,13 +162,7 @@ impl Samples for Run {
                     };
                     m.marks.push(mark);
                 }
-                if let Some(e) = exact {
-                    let rel = m.estimate.relative_error(e).abs();
-                    if rel > 0.0 {
-                        m.history
-                            .push([(m.estimate.count() as f64).log10(), rel.log10()]);
-                    }
-                }
+                sampling::push_history(&mut m.history, &m.estimate, exact);
             }
             done &= m.estimate.count() >= t.len();
         }
