@@ -150,6 +150,16 @@ pub struct Receiver {
 impl Receiver {
     /// A receiver at `point` with normal along `normal` (any non-zero length).
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // The normal may have any length: (3, 0, 4) is stored as (3, 0, 4)/5.
+    /// let r = Receiver::new(DVec3::new(1.0, 2.0, 0.0), DVec3::new(3.0, 0.0, 4.0))?;
+    /// assert!((r.normal() - DVec3::new(0.6, 0.0, 0.8)).length() < 1e-15);
+    /// let e = Receiver::new(DVec3::ZERO, DVec3::ZERO).unwrap_err();
+    /// assert_eq!(e.to_string(), "normal: must be non-zero");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `point: must be finite`, `normal: must be finite`, `normal: must be non-zero`.
     /// The point may be anywhere (the solid-angle functions rescale far points).
@@ -188,6 +198,17 @@ impl Triangle {
     ///
     /// The collinearity test is scale-free: the edges are scaled by an exact power of
     /// two first, so a triangle of size 1e-100 or 1e100 is judged like one of size 1.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // Legs 3 and 4 in the xy-plane: area ½·3·4 = 6, right-hand normal X × Y = +Z.
+    /// let t = Triangle::new([DVec3::ZERO, 3.0 * DVec3::X, 4.0 * DVec3::Y])?;
+    /// assert!((t.area() - 6.0).abs() < 1e-15);
+    /// assert!((t.normal() - DVec3::Z).length() < 1e-15);
+    /// let e = Triangle::new([DVec3::ZERO, DVec3::X, 2.0 * DVec3::X]).unwrap_err();
+    /// assert!(e.to_string().contains("collinear"), "{e}");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `vertices: must be finite`, `vertices: coordinates beyond 1e150 are not
@@ -242,6 +263,23 @@ pub struct Polygon {
 
 impl Polygon {
     /// A polygon from its vertices.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // A regular hexagon of circumradius 1 in the xy-plane: area 3√3/2, normal +Z.
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 0.0))
+    ///     .collect();
+    /// let p = Polygon::new(hex)?;
+    /// assert!((p.area() - 1.5 * 3f64.sqrt()).abs() < 1e-14);
+    /// assert!((p.normal() - DVec3::Z).length() < 1e-15);
+    /// // A dart (the fourth vertex pushed inwards) is rejected.
+    /// let dart = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (1.0, 0.5), (0.0, 2.0)];
+    /// let e = Polygon::new(dart.iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect());
+    /// assert!(e.unwrap_err().to_string().contains("not convex"));
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `vertices: need at least 3 (got n)`, `vertices: must be finite`,
@@ -354,6 +392,18 @@ pub struct Rectangle {
 impl Rectangle {
     /// A rectangle from a corner and two edge vectors.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // A 2 × 3 rectangle: area 6, normal X × Y = +Z, opposite vertex corner + e₁ + e₂.
+    /// let r = Rectangle::new(DVec3::new(1.0, 1.0, 0.0), [2.0 * DVec3::X, 3.0 * DVec3::Y])?;
+    /// assert!((r.area() - 6.0).abs() < 1e-15);
+    /// assert!((r.normal() - DVec3::Z).length() < 1e-15);
+    /// assert_eq!(r.vertices()[2], DVec3::new(3.0, 4.0, 0.0));
+    /// let e = Rectangle::new(DVec3::ZERO, [DVec3::X, DVec3::X + DVec3::Y]).unwrap_err();
+    /// assert_eq!(e.to_string(), "edges: not perpendicular");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `corner: must be finite`, `edges: must be finite`, `corner` / `edges:
     /// coordinates beyond 1e150 are not supported`, `edges: must be non-zero`,
@@ -428,6 +478,18 @@ pub struct Disk {
 impl Disk {
     /// A disk from centre, normal (any non-zero length) and radius.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // R = 1.5 at height h = 2 facing down; the normal is normalised.
+    /// let d = Disk::new(DVec3::new(0.0, 0.0, 2.0), DVec3::new(0.0, 0.0, -4.0), 1.5)?;
+    /// assert_eq!(d.normal(), -DVec3::Z);
+    /// // Seen on its axis: Ω = 2π(1 − h/√(h² + R²)) = 2π(1 − 2/2.5).
+    /// let omega = d.solid_angle(DVec3::ZERO)?;
+    /// assert!((omega - std::f64::consts::TAU * 0.2).abs() < 1e-14);
+    /// assert!(Disk::new(DVec3::ZERO, DVec3::Z, 0.0).is_err()); // radius: must be > 0
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `center: must be finite`, `normal: must be non-zero`, `radius: must be > 0`,
     /// `center` / `radius: coordinates beyond 1e150 are not supported`, `radius: too
@@ -477,6 +539,16 @@ pub struct Sphere {
 
 impl Sphere {
     /// A sphere from centre and radius.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // R = 3 at distance d = 5: Ω = 2π(1 − √(1 − (R/d)²)) = 2π(1 − 0.8), area 4πR².
+    /// let s = Sphere::new(DVec3::new(0.0, 0.0, 5.0), 3.0)?;
+    /// assert!((s.solid_angle(DVec3::ZERO)? - std::f64::consts::TAU * 0.2).abs() < 1e-14);
+    /// assert!((s.area() - 36.0 * std::f64::consts::PI).abs() < 1e-13);
+    /// assert!(Sphere::new(DVec3::ZERO, -1.0).is_err()); // radius: must be > 0
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `center: must be finite`, `radius: must be > 0`, `center` / `radius:

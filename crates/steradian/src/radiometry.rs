@@ -18,6 +18,18 @@ impl Emitter {
     /// An emitter. A one-sided (`two_sided = false`) planar emitter emits toward its
     /// normal only; a sphere emits outward either way.
     ///
+    /// ```
+    /// use steradian::{prelude::*, radiometry::emitter_irradiance};
+    /// let r = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// // A one-sided disk R = 1 at h = 1 facing down, L = 2: E = πL·R²/(h² + R²) = π.
+    /// let disk = Disk::new(DVec3::Z, -DVec3::Z, 1.0)?;
+    /// let lamp = Emitter::new(disk.into(), 2.0, false)?;
+    /// assert!((emitter_irradiance(&r, &lamp)? - std::f64::consts::PI).abs() < 1e-14);
+    /// let e = Emitter::new(disk.into(), -1.0, false).unwrap_err();
+    /// assert_eq!(e.to_string(), "radiance: must be >= 0 (got -1)");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `radiance: must be finite`, `radiance: must be >= 0`,
     /// `radiance: too large (at most 1e300)` ([`MAX_RADIANCE`]).
@@ -73,6 +85,16 @@ pub struct Sky {
 
 impl Sky {
     /// A sky.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, radiometry::sky_irradiance};
+    /// // L(θ) = L₀ cosθ: E = ∫ L₀ cos²θ dω = 2πL₀/3 over the hemisphere.
+    /// let sky = Sky::new(SkyModel::CosTheta, 3.0)?;
+    /// assert!((sky_irradiance(&sky) - 2.0 * std::f64::consts::PI).abs() < 1e-14);
+    /// let e = Sky::new(SkyModel::Cap { half_angle: 4.0 }, 1.0).unwrap_err();
+    /// assert!(e.to_string().starts_with("half_angle: must be in (0, pi]"), "{e}");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `radiance: must be >= 0`, `radiance: too large (at most 1e300)`
@@ -312,6 +334,20 @@ pub fn sphere_irradiance(r: &Receiver, s: &Sphere, radiance: f64) -> Result<f64>
 
 /// Irradiance of one emitter, in W m⁻²: [`polygon_irradiance`] for triangles, polygons
 /// and rectangles, [`disk_irradiance`] for disks and [`sphere_irradiance`] for spheres.
+///
+/// ```
+/// use steradian::{prelude::*, radiometry::emitter_irradiance};
+/// // Under a corner of an a × b = 1 × 2 rectangle at h = 1 (X = a/h, Y = b/h):
+/// // E = (L/2)[X/√(1+X²)·atan(Y/√(1+X²)) + Y/√(1+Y²)·atan(X/√(1+Y²))].
+/// let r = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+/// let rect = Rectangle::new(DVec3::Z, [DVec3::X, 2.0 * DVec3::Y])?;
+/// let lamp = Emitter::new(rect.into(), 1.0, true)?;
+/// let (x, y) = (1.0f64, 2.0f64);
+/// let (sx, sy) = ((1.0 + x * x).sqrt(), (1.0 + y * y).sqrt());
+/// let exact = 0.5 * (x / sx * (y / sx).atan() + y / sy * (x / sy).atan());
+/// assert!((emitter_irradiance(&r, &lamp)? - exact).abs() < 1e-14);
+/// # Ok::<(), steradian::Error>(())
+/// ```
 ///
 /// # Errors
 /// As the function for its shape.

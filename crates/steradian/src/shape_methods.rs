@@ -55,6 +55,19 @@ impl Triangle {
 
     /// Signed solid angle (sr): negative when `p` is on the side the normal points to.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // The octant triangle X, Y, Z from the origin: Ω = 4π/8. Its normal
+    /// // (Y − X) × (Z − X) ∥ (1, 1, 1) points away from the origin, so the sign is +.
+    /// let t = Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?;
+    /// let octant = std::f64::consts::FRAC_PI_2;
+    /// assert!((t.solid_angle_signed(DVec3::ZERO)? - octant).abs() < 1e-15);
+    /// // The reverse order turns the normal towards the origin: −Ω.
+    /// let back = Triangle::new([DVec3::X, DVec3::Z, DVec3::Y])?;
+    /// assert!((back.solid_angle_signed(DVec3::ZERO)? + octant).abs() < 1e-15);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `point: must be finite`.
     pub fn solid_angle_signed(&self, p: DVec3) -> Result<f64> {
@@ -63,6 +76,19 @@ impl Triangle {
 
     /// Irradiance E (W m⁻²) of the uniform Lambertian triangle of radiance L at the
     /// one-sided receiver: Lambert's formula on the polygon clipped to the horizon.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// let r = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// // The centre and two corners of the unit square at h = 1: by symmetry a quarter of
+    /// // the square's E = 4L·s·atan(s), s = X/√(1 + X²), X = 0.5 (four corner rectangles).
+    /// let t = Triangle::new([DVec3::Z, DVec3::new(0.5, -0.5, 1.0), DVec3::new(0.5, 0.5, 1.0)])?;
+    /// let s = 0.5 / 1.25f64.sqrt();
+    /// assert!((t.irradiance(&r, 1.0, true)? - s * s.atan()).abs() < 1e-15);
+    /// // Its right-hand normal is +Z, away from the receiver: one-sided it gives nothing.
+    /// assert_eq!(t.irradiance(&r, 1.0, false)?, 0.0);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `radiance: must be finite`, `radiance: must be >= 0`.
@@ -74,6 +100,19 @@ impl Triangle {
 impl Polygon {
     /// Unsigned solid angle Ω (sr) of the polygon seen from `p` (a fan of triangles).
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // A regular hexagon (circumradius R = 1, apothem a = √3/2) at height h = 1 on its
+    /// // axis: Ω = 2π − 2n·asin(sin(π/n)·h/√(h² + a²)), n = 6.
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 1.0))
+    ///     .collect();
+    /// let exact = std::f64::consts::TAU - 12.0 * (0.5 / 1.75f64.sqrt()).asin();
+    /// assert!((Polygon::new(hex)?.solid_angle(DVec3::ZERO)? - exact).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `point: must be finite`.
     pub fn solid_angle(&self, p: DVec3) -> Result<f64> {
@@ -82,6 +121,19 @@ impl Polygon {
 
     /// Signed solid angle (sr): negative when `p` is on the side the normal points to.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // The unit square as a polygon at height 1, counter-clockwise seen from above:
+    /// // normal +Z, away from the origin below, so +Ω = 4·asin(a²/(a² + 4h²)).
+    /// let square = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let exact = 4.0 * 0.2f64.asin();
+    /// assert!((poly.solid_angle_signed(DVec3::ZERO)? - exact).abs() < 1e-14);
+    /// // Seen from above (the side the normal points to) it is −Ω.
+    /// assert!((poly.solid_angle_signed(DVec3::new(0.0, 0.0, 2.0))? + exact).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `point: must be finite`.
     pub fn solid_angle_signed(&self, p: DVec3) -> Result<f64> {
@@ -89,6 +141,19 @@ impl Polygon {
     }
 
     /// Irradiance E (W m⁻²) of the uniform Lambertian polygon at the receiver.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// let r = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// // The unit square at h = 1 turned by 45° about the axis: the square's own
+    /// // E = 4L·s·atan(s), s = X/√(1 + X²), X = 0.5 (four corner rectangles).
+    /// let q = 0.5f64.sqrt();
+    /// let diamond = [(q, 0.0), (0.0, q), (-q, 0.0), (0.0, -q)];
+    /// let lamp = Polygon::new(diamond.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let s = 0.5 / 1.25f64.sqrt();
+    /// assert!((lamp.irradiance(&r, 1.0, true)? - 4.0 * s * s.atan()).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `radiance: must be finite`, `radiance: must be >= 0`.
@@ -118,6 +183,16 @@ impl Rectangle {
     }
 
     /// Signed solid angle (sr): negative when `p` is on the side the normal points to.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // A lamp facing down at the origin (edges [Y, X], normal −Z): the origin is in
+    /// // front of it, so the signed Ω is −4·asin(a²/(a² + 4h²)) = −4·asin(1/5).
+    /// let lamp = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::Y, DVec3::X])?;
+    /// let signed = lamp.solid_angle_signed(DVec3::ZERO)?;
+    /// assert!((signed + 4.0 * 0.2f64.asin()).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `point: must be finite`.
@@ -167,6 +242,17 @@ impl Disk {
 
     /// Signed solid angle (sr): negative when `p` is on the side the normal points to.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // R = 2 at h = 1 on the axis: Ω = 2π(1 − h/√(h² + R²)) = 2π(1 − 1/√5).
+    /// let exact = std::f64::consts::TAU * (1.0 - 1.0 / 5f64.sqrt());
+    /// let down = Disk::new(DVec3::Z, -DVec3::Z, 2.0)?; // faces the origin: −Ω
+    /// assert!((down.solid_angle_signed(DVec3::ZERO)? + exact).abs() < 1e-14);
+    /// let up = Disk::new(DVec3::Z, DVec3::Z, 2.0)?; // faces away: +Ω
+    /// assert!((up.solid_angle_signed(DVec3::ZERO)? - exact).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `point: must be finite`.
     pub fn solid_angle_signed(&self, p: DVec3) -> Result<f64> {
@@ -175,6 +261,19 @@ impl Disk {
 
     /// Irradiance E (W m⁻²) of the uniform Lambertian disk at the receiver (closed-form
     /// contour integral over the part above the horizon).
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// let r = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// // R = 1 at h = 2 on the axis, facing down, L = 2: E = πL·R²/(h² + R²) = 2π/5.
+    /// let lamp = Disk::new(DVec3::new(0.0, 0.0, 2.0), -DVec3::Z, 1.0)?;
+    /// let exact = 2.0 * std::f64::consts::PI / 5.0;
+    /// assert!((lamp.irradiance(&r, 2.0, false)? - exact).abs() < 1e-14);
+    /// // Facing up (away from the receiver) a one-sided disk gives nothing.
+    /// let away = Disk::new(DVec3::new(0.0, 0.0, 2.0), DVec3::Z, 1.0)?;
+    /// assert_eq!(away.irradiance(&r, 2.0, false)?, 0.0);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// `radiance: must be finite`, `radiance: must be >= 0`.
@@ -204,6 +303,18 @@ impl Sphere {
     /// element-to-sphere view factor, horizon included). A sphere is closed, so
     /// `two_sided` is accepted for a uniform signature and has no effect.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// let r = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// // R = 1 at d = 4, θ = 60° off the normal (height 2 ≥ R: wholly above the
+    /// // horizon): E = πL·cosθ·(R/d)² = π/32.
+    /// let (sin, cos) = std::f64::consts::FRAC_PI_3.sin_cos();
+    /// let ball = Sphere::new(4.0 * DVec3::new(sin, 0.0, cos), 1.0)?;
+    /// let exact = std::f64::consts::PI / 32.0;
+    /// assert!((ball.irradiance(&r, 1.0, false)? - exact).abs() < 1e-15);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `point: inside the sphere`, `radiance: must be finite`, `radiance: must be >= 0`.
     pub fn irradiance(&self, r: &Receiver, radiance: f64, two_sided: bool) -> Result<f64> {
@@ -214,6 +325,18 @@ impl Sphere {
 
 impl Shape {
     /// Unsigned solid angle Ω (sr) of the shape seen from `p` ([`solid_angle::of_shape`]).
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // The four faces of a regular tetrahedron about the origin: π each, by symmetry.
+    /// let v = [(1.0, 1.0, 1.0), (1.0, -1.0, -1.0), (-1.0, 1.0, -1.0), (-1.0, -1.0, 1.0)]
+    ///     .map(|(x, y, z)| DVec3::new(x, y, z));
+    /// for k in 0..4 {
+    ///     let face: Shape = Triangle::new([v[k], v[(k + 1) % 4], v[(k + 2) % 4]])?.into();
+    ///     assert!((face.solid_angle(DVec3::ZERO)? - std::f64::consts::PI).abs() < 1e-14);
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As the method of the shape's type.

@@ -123,6 +123,15 @@ pub fn triangle_signed(p: DVec3, t: &Triangle) -> Result<f64> {
 
 /// Unsigned solid angle of a triangle, |Ωs| in [0, 2π) (see [`triangle_signed`]).
 ///
+/// ```
+/// use steradian::{geometry::Triangle, solid_angle, DVec3};
+/// // The centre and two corners of the unit square at height 1: by symmetry a quarter of
+/// // the square's Ω = 4·asin(a²/(a² + 4h²)), i.e. asin(1/5).
+/// let t = Triangle::new([DVec3::Z, DVec3::new(0.5, -0.5, 1.0), DVec3::new(0.5, 0.5, 1.0)])?;
+/// assert!((solid_angle::triangle(DVec3::ZERO, &t)? - 0.2f64.asin()).abs() < 1e-15);
+/// # Ok::<(), steradian::Error>(())
+/// ```
+///
 /// # Errors
 /// `point: must be finite`; `point: on the shape`.
 pub fn triangle(p: DVec3, t: &Triangle) -> Result<f64> {
@@ -286,6 +295,18 @@ pub fn polygon_signed(p: DVec3, poly: &Polygon) -> Result<f64> {
 
 /// Unsigned solid angle of a planar convex polygon, in [0, 2π).
 ///
+/// ```
+/// use steradian::{geometry::Polygon, solid_angle, DVec3};
+/// // The unit square turned by 45° about the axis (a diamond) at height 1: the same
+/// // Ω = 4·asin(a²/(a² + 4h²)) = 4·asin(1/5) as the square itself.
+/// let r = 0.5f64.sqrt();
+/// let diamond = [(r, 0.0), (0.0, r), (-r, 0.0), (0.0, -r)];
+/// let poly = Polygon::new(diamond.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+/// let omega = solid_angle::polygon(DVec3::ZERO, &poly)?;
+/// assert!((omega - 4.0 * 0.2f64.asin()).abs() < 1e-14);
+/// # Ok::<(), steradian::Error>(())
+/// ```
+///
 /// # Errors
 /// `point: must be finite`; `point: on the shape`.
 pub fn polygon(p: DVec3, poly: &Polygon) -> Result<f64> {
@@ -314,6 +335,16 @@ pub fn rectangle_signed(p: DVec3, r: &Rectangle) -> Result<f64> {
 }
 
 /// Unsigned solid angle of a rectangle, in [0, 2π).
+///
+/// ```
+/// use steradian::{geometry::Rectangle, solid_angle, DVec3};
+/// // a × b = 1 × 3 centred on the axis at h = 0.5:
+/// // Ω = 4·atan(ab / (2h·√(4h² + a² + b²))) = 4·atan(3/√11).
+/// let r = Rectangle::new(DVec3::new(-0.5, -1.5, 0.5), [DVec3::X, 3.0 * DVec3::Y])?;
+/// let omega = solid_angle::rectangle(DVec3::ZERO, &r)?;
+/// assert!((omega - 4.0 * (3.0 / 11f64.sqrt()).atan()).abs() < 1e-14);
+/// # Ok::<(), steradian::Error>(())
+/// ```
 ///
 /// # Errors
 /// `point: must be finite`; `point: on the shape`.
@@ -362,6 +393,19 @@ pub fn sphere(p: DVec3, s: &Sphere) -> Result<f64> {
 }
 
 /// Unsigned solid angle of any shape.
+///
+/// ```
+/// use steradian::{geometry::{Disk, Shape, Sphere}, solid_angle, DVec3};
+/// use std::f64::consts::TAU;
+/// // A disk R = 4 on the axis at h = 3: 2π(1 − h/√(h² + R²)) = 2π(1 − 3/5).
+/// let disk: Shape = Disk::new(DVec3::new(0.0, 0.0, 3.0), DVec3::Z, 4.0)?.into();
+/// assert!((solid_angle::of_shape(DVec3::ZERO, &disk)? - TAU * 0.4).abs() < 1e-14);
+/// // A sphere R = 1 at d = 2: 2π(1 − √(1 − (R/d)²)) = 2π(1 − √3/2).
+/// let ball: Shape = Sphere::new(DVec3::new(0.0, 0.0, -2.0), 1.0)?.into();
+/// let exact = TAU * (1.0 - 3f64.sqrt() / 2.0);
+/// assert!((solid_angle::of_shape(DVec3::ZERO, &ball)? - exact).abs() < 1e-14);
+/// # Ok::<(), steradian::Error>(())
+/// ```
 ///
 /// # Errors
 /// As the function for the shape.

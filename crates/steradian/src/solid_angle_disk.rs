@@ -166,6 +166,19 @@ pub fn disk_signed(p: DVec3, d: &Disk) -> Result<f64> {
 
 /// Unsigned solid angle of a disk, in [0, 2π) (see [`disk_signed`]).
 ///
+/// ```
+/// use steradian::{geometry::Disk, solid_angle, DVec3};
+/// // R = 1 seen on its axis from h = 4 (the far series) on either side:
+/// // Ω = 2π(1 − h/√(h² + R²)).
+/// let d = Disk::new(DVec3::ZERO, DVec3::Z, 1.0)?;
+/// let exact = std::f64::consts::TAU * (1.0 - 4.0 / 17f64.sqrt());
+/// assert!((solid_angle::disk(DVec3::new(0.0, 0.0, 4.0), &d)? - exact).abs() < 1e-15);
+/// assert!((solid_angle::disk(DVec3::new(0.0, 0.0, -4.0), &d)? - exact).abs() < 1e-15);
+/// // In the disk's plane, outside it, the disk is seen edge-on: Ω = 0.
+/// assert_eq!(solid_angle::disk(DVec3::new(2.0, 0.0, 0.0), &d)?, 0.0);
+/// # Ok::<(), steradian::Error>(())
+/// ```
+///
 /// # Errors
 /// `point: must be finite`; `point: on the shape`.
 pub fn disk(p: DVec3, d: &Disk) -> Result<f64> {

@@ -197,6 +197,24 @@ fn refine(
 /// the pdf inside a bin); bins expecting < 5 are pooled.
 /// Returns (statistic, degrees of freedom, p-value), or `None` when samples fell where
 /// the pdf has no mass.
+///
+/// ```
+/// use steradian::check::direction_chi2;
+/// use steradian::prelude::*;
+/// use steradian::sampling::warps::{
+///     cosine_hemisphere_pdf, sample_cosine_hemisphere, uniform_hemisphere_pdf,
+/// };
+/// let dirs: Vec<DVec3> = PointSet::Random.points(7).take(20_000)
+///     .map(|u| sample_cosine_hemisphere(u).dir)
+///     .collect();
+/// let frame = Frame::from_unit_normal(DVec3::Z);
+/// let half_pi = std::f64::consts::FRAC_PI_2;
+/// // Cosine samples fit the cosine pdf, and not the uniform one.
+/// let (_, _, p) = direction_chi2(&dirs, &cosine_hemisphere_pdf, &frame, half_pi, 8, 16).unwrap();
+/// assert!(p > 1e-3, "p = {p}");
+/// let (_, _, p) = direction_chi2(&dirs, &uniform_hemisphere_pdf, &frame, half_pi, 8, 16).unwrap();
+/// assert!(p < 1e-9, "p = {p}");
+/// ```
 #[must_use]
 pub fn direction_chi2(
     samples: &[DVec3],

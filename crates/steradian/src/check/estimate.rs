@@ -31,6 +31,15 @@ pub struct Estimate {
 impl Estimate {
     /// The statistics of `samples` (Welford's update, so a large mean does not cancel
     /// the variance). Non-finite samples are counted in `nonfinite`, not averaged.
+    ///
+    /// ```
+    /// use steradian::check::Estimate;
+    /// // An offset of 1e9 does not change the spread: s² = (4 + 1 + 0 + 9)/3 as for
+    /// // 1, 2, 3, 6; the NaN is counted apart.
+    /// let est = Estimate::from_samples([1.0, 2.0, 3.0, 6.0, f64::NAN].map(|x| x + 1e9));
+    /// assert_eq!((est.n, est.nonfinite, est.mean), (4, 1, 1e9 + 3.0));
+    /// assert!((est.std_error - (14.0f64 / 12.0).sqrt()).abs() < 1e-6);
+    /// ```
     pub fn from_samples(samples: impl IntoIterator<Item = f64>) -> Self {
         let (mut n, mut mean, mut m2, mut max_abs, mut nonfinite) = (0u64, 0.0, 0.0, 0.0, 0);
         for x in samples {
@@ -76,6 +85,21 @@ impl FromIterator<f64> for Estimate {
 /// # Errors
 /// A [`CheckFailure`] naming `estimate` when the estimate is too far, has non-finite
 /// samples, has no samples, or `exact`/`k_sigma` is not a finite number (k > 0).
+///
+/// ```
+/// use std::f64::consts::PI;
+/// use steradian::check::{Estimate, check_estimate};
+/// use steradian::prelude::*;
+/// use steradian::sampling::warps::{sample_theta_phi_naive, sample_uniform_hemisphere};
+/// // A uniform sky L = 1: E = ∫ cosθ dω = π, by uniform hemisphere directions (f/pdf).
+/// let u = || PointSet::Random.points(3).take(20_000);
+/// let good: Estimate = u().map(sample_uniform_hemisphere).map(|s| s.dir.z / s.pdf).collect();
+/// check_estimate(&good, PI, 4.0, None).unwrap();
+/// // The (θ, φ) "pdf" without its sinθ converges to 2π instead: the check says so.
+/// let bad: Estimate = u().map(sample_theta_phi_naive).map(|s| s.dir.z / s.pdf).collect();
+/// let e = check_estimate(&bad, PI, 4.0, None).unwrap_err();
+/// assert!(e.to_string().contains("factor of 2"), "{e}");
+/// ```
 pub fn check_estimate(
     est: &Estimate,
     exact: f64,
@@ -128,6 +152,18 @@ pub fn check_estimate(
 
 /// Asserts [`check_estimate`] with no bound: panics with its message when it fails.
 ///
+/// ```
+/// use steradian::check::{Estimate, assert_estimate};
+/// use steradian::prelude::*;
+/// use steradian::sampling::warps::sample_uniform_hemisphere;
+/// // A cos θ sky L₀ cosθ (L₀ = 1): E = ∫ cos²θ dω = 2π/3.
+/// let est: Estimate = PointSet::Random.points(5).take(20_000)
+///     .map(sample_uniform_hemisphere)
+///     .map(|s| s.dir.z * s.dir.z / s.pdf)
+///     .collect();
+/// assert_estimate(&est, 2.0 * std::f64::consts::PI / 3.0, 4.0);
+/// ```
+///
 /// # Panics
 /// When the check fails (this is a test assertion).
 #[track_caller]
@@ -138,6 +174,20 @@ pub fn assert_estimate(est: &Estimate, exact: f64, k_sigma: f64) {
 }
 
 /// Asserts [`check_estimate`] with the caller's `bound` on |sample|.
+///
+/// ```
+/// use std::f64::consts::{PI, TAU};
+/// use steradian::check::{Estimate, assert_estimate_bounded};
+/// use steradian::prelude::*;
+/// use steradian::sampling::warps::sample_uniform_hemisphere;
+/// // A disk lamp R = 1 at h = 1 (L = 1) by uniform hemisphere directions: a sample is
+/// // cosθ·2π inside the cone tanθ ≤ R/h, 0 outside, so at most 2π; E = πR²/(h² + R²).
+/// let est: Estimate = PointSet::Random.points(9).take(20_000)
+///     .map(sample_uniform_hemisphere)
+///     .map(|s| if s.dir.z >= 0.5f64.sqrt() { s.dir.z / s.pdf } else { 0.0 })
+///     .collect();
+/// assert_estimate_bounded(&est, PI / 2.0, 4.0, TAU);
+/// ```
 ///
 /// # Panics
 /// When the check fails (this is a test assertion).

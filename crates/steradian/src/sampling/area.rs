@@ -31,6 +31,16 @@ pub struct AreaSample {
 impl AreaSample {
     /// The pdf per steradian of this sample seen from `p`,
     /// pdf_ω = pdf_A · R² / |cosθₒ| (see [`area_to_solid_angle_pdf`]; +∞ edge-on).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::sample_disk};
+    /// // The centre of a disk R = 2 seen head-on from h = 3: pdf_ω = (1/(πR²))·h²/1.
+    /// let d = Disk::new(DVec3::new(0.0, 0.0, 3.0), -DVec3::Z, 2.0)?;
+    /// let s = sample_disk([0.5, 0.5], &d);
+    /// let exact = 9.0 / (4.0 * std::f64::consts::PI);
+    /// assert!((s.solid_angle_pdf(DVec3::ZERO) - exact).abs() < 1e-15);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn solid_angle_pdf(&self, p: DVec3) -> f64 {
         area_to_solid_angle_pdf(self.pdf, p, self.point, self.normal)
@@ -43,6 +53,16 @@ impl AreaSample {
     /// (a sample point touching the receiver) the true G can exceed `f64::MAX`, and +∞
     /// is then its correctly rounded value; the estimators count such a sample as a
     /// zero-pdf one instead of returning +∞.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // A point at (1, 0, 1) facing down, seen from the origin facing up:
+    /// // cosθᵢ = cosθₒ = 1/√2 and R² = 2, so G = (1/2)/2 = 1/4.
+    /// let s = AreaSample { point: DVec3::new(1.0, 0.0, 1.0), normal: -DVec3::Z, pdf: 1.0 };
+    /// assert!((s.geometry_term(DVec3::ZERO, DVec3::Z) - 0.25).abs() < 1e-15);
+    /// // Below the receiver's horizon it is 0.
+    /// assert_eq!(s.geometry_term(DVec3::ZERO, -DVec3::Z), 0.0);
+    /// ```
     #[must_use]
     pub fn geometry_term(&self, p: DVec3, n: DVec3) -> f64 {
         let d = self.point - p;
@@ -81,6 +101,15 @@ pub fn sample_triangle(u: [f64; 2], tri: &Triangle) -> AreaSample {
 }
 
 /// The area pdf of [`sample_triangle`]: 1/A on the triangle (not checked: any point).
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{sample_triangle, triangle_pdf}};
+/// // Legs 3 and 4: A = 6, so the uniform pdf is 1/6, the pdf every sample carries.
+/// let t = Triangle::new([DVec3::ZERO, 3.0 * DVec3::X, 4.0 * DVec3::Y])?;
+/// assert!((triangle_pdf(&t) - 1.0 / 6.0).abs() < 1e-16);
+/// assert_eq!(sample_triangle([0.3, 0.8], &t).pdf, triangle_pdf(&t));
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn triangle_pdf(tri: &Triangle) -> f64 {
     1.0 / tri.area()
@@ -98,6 +127,17 @@ fn barycentric(a: DVec3, b: DVec3, c: DVec3, x: DVec3) -> (f64, f64) {
 
 /// Inverse of [`sample_triangle`]: √u₀ = b₁ + b₂, u₁ = b₁/(b₁ + b₂), from the
 /// barycentrics of the projection of `x` onto the triangle's plane; `None` outside.
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{invert_triangle, sample_triangle}};
+/// let t = Triangle::new([DVec3::ZERO, 3.0 * DVec3::X, DVec3::new(1.0, 2.0, 1.0)])?;
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.05, 0.5]] {
+///     let back = invert_triangle(sample_triangle(u, &t).point, &t).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_triangle(DVec3::new(-1.0, 0.0, 0.0), &t), None); // outside
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn invert_triangle(x: DVec3, tri: &Triangle) -> Option<[f64; 2]> {
     let [a, b, c] = tri.vertices();
@@ -130,12 +170,32 @@ pub fn sample_rectangle(u: [f64; 2], rect: &Rectangle) -> AreaSample {
 }
 
 /// The area pdf of [`sample_rectangle`], 1/A.
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{rectangle_pdf, sample_rectangle}};
+/// // A 2 × 3 rectangle: the uniform pdf is 1/6, the pdf every sample carries.
+/// let r = Rectangle::new(DVec3::ZERO, [2.0 * DVec3::X, 3.0 * DVec3::Z])?;
+/// assert!((rectangle_pdf(&r) - 1.0 / 6.0).abs() < 1e-16);
+/// assert_eq!(sample_rectangle([0.3, 0.8], &r).pdf, rectangle_pdf(&r));
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn rectangle_pdf(rect: &Rectangle) -> f64 {
     1.0 / rect.area()
 }
 
 /// Inverse of [`sample_rectangle`]: uₖ = (x − corner)·eₖ/|eₖ|²; `None` outside.
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{invert_rectangle, sample_rectangle}};
+/// let r = Rectangle::new(DVec3::new(1.0, 0.0, 2.0), [DVec3::new(1.0, 1.0, 0.0), 2.0 * DVec3::Z])?;
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.0, 0.5]] {
+///     let back = invert_rectangle(sample_rectangle(u, &r).point, &r).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_rectangle(DVec3::ZERO, &r), None); // outside
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn invert_rectangle(x: DVec3, rect: &Rectangle) -> Option<[f64; 2]> {
     let [e1, e2] = rect.edges();
@@ -193,6 +253,16 @@ enum PlanarMap {
 
 impl PlanarAreaSampler {
     /// The sampler of a triangle: pdf = 1/A.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::{PlanarAreaSampler, sample_triangle}};
+    /// // Legs 3 and 4: A = 6, pdf 1/6; the same points as `sample_triangle`.
+    /// let t = Triangle::new([DVec3::ZERO, 3.0 * DVec3::X, 4.0 * DVec3::Y])?;
+    /// let sampler = PlanarAreaSampler::triangle(&t);
+    /// assert!((sampler.sample([0.3, 0.8]).pdf - 1.0 / 6.0).abs() < 1e-16);
+    /// assert_eq!(sampler.sample([0.3, 0.8]), sample_triangle([0.3, 0.8], &t));
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn triangle(tri: &Triangle) -> Self {
         let [a, b, c] = tri.vertices();
@@ -207,6 +277,16 @@ impl PlanarAreaSampler {
     }
 
     /// The sampler of a rectangle: pdf = 1/(|e₁||e₂|).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::{PlanarAreaSampler, sample_rectangle}};
+    /// // A 2 × 3 rectangle: pdf 1/6; the same points as `sample_rectangle`.
+    /// let r = Rectangle::new(DVec3::ZERO, [2.0 * DVec3::X, 3.0 * DVec3::Y])?;
+    /// let sampler = PlanarAreaSampler::rectangle(&r);
+    /// assert!((sampler.sample([0.3, 0.8]).pdf - 1.0 / 6.0).abs() < 1e-16);
+    /// assert_eq!(sampler.sample([0.3, 0.8]), sample_rectangle([0.3, 0.8], &r));
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn rectangle(rect: &Rectangle) -> Self {
         let [e1, e2] = rect.edges();
@@ -221,6 +301,19 @@ impl PlanarAreaSampler {
     }
 
     /// The sampler of a disk: pdf = 1/(πR²).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::PlanarAreaSampler};
+    /// let d = Disk::new(DVec3::Z, DVec3::new(1.0, 1.0, 0.0), 2.0)?;
+    /// let sampler = PlanarAreaSampler::disk(&d);
+    /// for u in [[0.3, 0.8], [0.99, 0.5], [0.1, 0.0]] {
+    ///     let s = sampler.sample(u);
+    ///     let x = s.point - d.center();
+    ///     assert!(x.length() <= 2.0 + 1e-15 && x.dot(d.normal()).abs() < 1e-15); // on it
+    ///     assert!((s.pdf - 0.25 / std::f64::consts::PI).abs() < 1e-17); // 1/(πR²)
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn disk(disk: &Disk) -> Self {
         let f = Frame::from_unit_normal(disk.normal());
@@ -235,6 +328,17 @@ impl PlanarAreaSampler {
     }
 
     /// A uniform point, the shape's unit normal, pdf = 1/A.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::PlanarAreaSampler};
+    /// // Uniform points average to the centroid (v₀ + v₁ + v₂)/3 (a 100 × 100 grid of u).
+    /// let v = [DVec3::ZERO, 3.0 * DVec3::X, DVec3::new(0.0, 3.0, 3.0)];
+    /// let sampler = PlanarAreaSampler::triangle(&Triangle::new(v)?);
+    /// let grid = (0..10_000).map(|i| [(i / 100) as f64 + 0.5, (i % 100) as f64 + 0.5]);
+    /// let mean = grid.map(|u| sampler.sample([u[0] / 100.0, u[1] / 100.0]).point).sum::<DVec3>();
+    /// assert!((mean / 10_000.0 - DVec3::new(1.0, 1.0, 1.0)).length() < 1e-3);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> AreaSample {
         let (a, b) = match self.map {
@@ -258,6 +362,14 @@ impl PlanarAreaSampler {
 }
 
 /// The area pdf of [`sample_disk`], 1/(πR²).
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{disk_pdf, sample_disk}};
+/// let d = Disk::new(DVec3::ZERO, DVec3::Z, 0.5)?;
+/// assert!((disk_pdf(&d) - 4.0 / std::f64::consts::PI).abs() < 1e-15); // 1/(π·0.25)
+/// assert_eq!(sample_disk([0.3, 0.8], &d).pdf, disk_pdf(&d));
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn disk_pdf(disk: &Disk) -> f64 {
     1.0 / disk.area()
@@ -265,6 +377,17 @@ pub fn disk_pdf(disk: &Disk) -> f64 {
 
 /// Inverse of [`sample_disk`] for a point on (or projected onto) the disk's plane;
 /// `None` outside the disk.
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{invert_disk, sample_disk}};
+/// let d = Disk::new(DVec3::new(1.0, 2.0, 3.0), DVec3::new(0.0, 1.0, 1.0), 2.0)?;
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.95]] {
+///     let back = invert_disk(sample_disk(u, &d).point, &d).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_disk(d.center() + 3.0 * DVec3::X, &d), None); // beyond the rim
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn invert_disk(x: DVec3, disk: &Disk) -> Option<[f64; 2]> {
     let f = Frame::from_unit_normal(disk.normal());
@@ -286,6 +409,18 @@ pub struct PolygonAreaSampler {
 impl PolygonAreaSampler {
     /// The sampler of a validated polygon (the fan of a convex polygon covers it
     /// exactly; zero-area fan triangles from collinear vertices get weight 0).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::PolygonAreaSampler};
+    /// // A regular hexagon of circumradius 1: A = 3√3/2, pdf 1/A.
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 0.0))
+    ///     .collect();
+    /// let sampler = PolygonAreaSampler::new(&Polygon::new(hex)?);
+    /// assert!((sampler.pdf() - 2.0 / (3.0 * 3f64.sqrt())).abs() < 1e-15);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn new(poly: &Polygon) -> Self {
         let v = poly.vertices().to_vec();
@@ -328,6 +463,22 @@ impl PolygonAreaSampler {
 
     /// Uniform point: u₀ picks fan triangle k by the area CDF and is rescaled to
     /// [0, 1) within it; then the square-root map of [`sample_triangle`]. pdf = 1/A.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::PolygonAreaSampler};
+    /// // A "house" (the square 0..2 and a roof up to (1, 3)): its centroid is at
+    /// // y = (4·1 + 1·(2 + 1/3)) / 5 = 19/15, and uniform points average to it.
+    /// let house = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (1.0, 3.0), (0.0, 2.0)];
+    /// let poly = Polygon::new(house.iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect())?;
+    /// let sampler = PolygonAreaSampler::new(&poly);
+    /// let n = 200;
+    /// let mean = (0..n * n)
+    ///     .map(|i| [((i / n) as f64 + 0.5) / n as f64, ((i % n) as f64 + 0.5) / n as f64])
+    ///     .map(|u| sampler.sample(u).point)
+    ///     .sum::<DVec3>() / (n * n) as f64;
+    /// assert!((mean - DVec3::new(1.0, 19.0 / 15.0, 0.0)).length() < 1e-3);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> AreaSample {
         let (k, u0) = pick(&self.cdf, u[0]);
@@ -344,12 +495,36 @@ impl PolygonAreaSampler {
     }
 
     /// The area pdf, 1/A.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::PolygonAreaSampler};
+    /// // The unit square as a polygon: A = 1, pdf 1, the pdf every sample carries.
+    /// let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 2.0)).collect())?;
+    /// let sampler = PolygonAreaSampler::new(&poly);
+    /// assert!((sampler.pdf() - 1.0).abs() < 1e-15);
+    /// assert_eq!(sampler.sample([0.3, 0.8]).pdf, sampler.pdf());
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn pdf(&self) -> f64 {
         1.0 / self.area
     }
 
     /// Inverse of [`PolygonAreaSampler::sample`]; `None` outside the polygon.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::PolygonAreaSampler};
+    /// let house = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (1.0, 3.0), (0.0, 2.0)];
+    /// let poly = Polygon::new(house.iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect())?;
+    /// let sampler = PolygonAreaSampler::new(&poly);
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.55, 0.5]] {
+    ///     let back = sampler.invert(sampler.sample(u).point).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// assert_eq!(sampler.invert(DVec3::new(0.0, 3.0, 0.0)), None); // beside the roof
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn invert(&self, x: DVec3) -> Option<[f64; 2]> {
         let v = &self.vertices;
@@ -407,12 +582,30 @@ pub fn sample_sphere(u: [f64; 2], sphere: &Sphere) -> AreaSample {
 }
 
 /// The area pdf of [`sample_sphere`], 1/(4πR²).
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{sample_sphere, sphere_pdf}};
+/// let ball = Sphere::new(DVec3::ZERO, 0.5)?;
+/// assert!((sphere_pdf(&ball) - 1.0 / std::f64::consts::PI).abs() < 1e-15); // 1/(4π·0.25)
+/// assert_eq!(sample_sphere([0.3, 0.8], &ball).pdf, sphere_pdf(&ball));
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn sphere_pdf(sphere: &Sphere) -> f64 {
     1.0 / sphere.area()
 }
 
 /// Inverse of [`sample_sphere`], from the direction of x − centre.
+///
+/// ```
+/// use steradian::{prelude::*, sampling::area::{invert_sphere, sample_sphere}};
+/// let ball = Sphere::new(DVec3::new(1.0, -2.0, 0.5), 3.0)?;
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.02, 0.5]] {
+///     let back = invert_sphere(sample_sphere(u, &ball).point, &ball).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// # Ok::<(), steradian::Error>(())
+/// ```
 #[must_use]
 pub fn invert_sphere(x: DVec3, sphere: &Sphere) -> Option<[f64; 2]> {
     let d = crate::geometry::try_unit(x - sphere.center())?;
@@ -439,6 +632,17 @@ impl SphereCapSampler {
     /// `point: must be finite`, `point: inside the sphere` (d ≤ R), `point: too far
     /// from the sphere` when d overflows, `point: too close to a sphere this small` when
     /// the cap's area 2πR²(1 − R/d) underflows (1/A not finite).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::SphereCapSampler};
+    /// // R = 1 seen from d = 2: the visible cap has area 2πR²(1 − R/d) = π.
+    /// let ball = Sphere::new(2.0 * DVec3::Z, 1.0)?;
+    /// let cap = SphereCapSampler::new(DVec3::ZERO, &ball)?;
+    /// assert!((cap.area() - std::f64::consts::PI).abs() < 1e-15);
+    /// let e = SphereCapSampler::new(1.5 * DVec3::Z, &ball).unwrap_err();
+    /// assert_eq!(e.to_string(), "point: inside the sphere");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     pub fn new(p: DVec3, sphere: &Sphere) -> Result<Self> {
         finite_vec("point", p)?;
         let w = p - sphere.center();
@@ -482,6 +686,19 @@ impl SphereCapSampler {
     }
 
     /// A uniform point on the visible cap, outward normal, pdf = 1/A.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::SphereCapSampler};
+    /// // Every point is on the sphere and visible from P: (x − c)·(P − c) ≥ R².
+    /// let (p, c) = (DVec3::ZERO, DVec3::new(0.0, 1.0, 2.0));
+    /// let cap = SphereCapSampler::new(p, &Sphere::new(c, 1.5)?)?;
+    /// for u in [[0.3, 0.7], [1.0, 0.1], [0.0, 0.5]] {
+    ///     let x = cap.sample(u).point;
+    ///     assert!(((x - c).length() - 1.5).abs() < 1e-14);
+    ///     assert!((x - c).dot(p - c) >= 1.5 * 1.5 - 1e-12);
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> AreaSample {
         let omc = u[0] * self.one_minus_cos;
@@ -497,6 +714,20 @@ impl SphereCapSampler {
     }
 
     /// The area pdf: 1/A on the visible cap, 0 on the hidden part.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::SphereCapSampler};
+    /// // ∫ pdf dA over the whole sphere (dA = R² dz dφ, midpoints in z) is 1.
+    /// let ball = Sphere::new(2.0 * DVec3::Z, 1.0)?;
+    /// let cap = SphereCapSampler::new(DVec3::ZERO, &ball)?;
+    /// let n = 1000;
+    /// let z = (0..n).map(|i| -1.0 + 2.0 * (i as f64 + 0.5) / n as f64);
+    /// let points = z.map(|z: f64| ball.center() + DVec3::new((1.0 - z * z).sqrt(), 0.0, z));
+    /// let sum: f64 = points.map(|x| cap.pdf(x)).sum();
+    /// let integral = sum * 2.0 / n as f64 * std::f64::consts::TAU;
+    /// assert!((integral - 1.0).abs() < 1e-12);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn pdf(&self, x: DVec3) -> f64 {
         match crate::geometry::try_unit(x - self.center) {
@@ -508,6 +739,19 @@ impl SphereCapSampler {
     }
 
     /// Inverse of [`SphereCapSampler::sample`]; `None` outside the visible cap.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::area::SphereCapSampler};
+    /// let ball = Sphere::new(DVec3::new(0.0, 1.0, 2.0), 1.5)?;
+    /// let cap = SphereCapSampler::new(DVec3::ZERO, &ball)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.05, 0.5]] {
+    ///     let back = cap.invert(cap.sample(u).point).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// // The far side of the sphere is hidden from P.
+    /// assert_eq!(cap.invert(ball.center() + 1.5 * DVec3::new(0.0, 1.0, 2.0).normalize()), None);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn invert(&self, x: DVec3) -> Option<[f64; 2]> {
         let n = self

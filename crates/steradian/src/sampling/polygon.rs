@@ -120,6 +120,20 @@ impl SolidAnglePolygon {
     }
 
     /// The solid angle Ω ([`crate::solid_angle::polygon`]).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::SolidAnglePolygon};
+    /// // A regular hexagon (R = 1, apothem a = √3/2) at h = 1 on its axis:
+    /// // Ω = 2π − 2n·asin(sin(π/n)·h/√(h² + a²)), n = 6.
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 1.0))
+    ///     .collect();
+    /// let s = SolidAnglePolygon::new(DVec3::ZERO, &Polygon::new(hex)?)?;
+    /// let exact = std::f64::consts::TAU - 12.0 * (0.5 / 1.75f64.sqrt()).asin();
+    /// assert!((s.solid_angle() - exact).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn solid_angle(&self) -> f64 {
         self.solid_angle
@@ -133,6 +147,25 @@ impl SolidAnglePolygon {
 
     /// Uniform direction: u₀ picks a fan triangle by the CDF (rescaled within it),
     /// then the stable spherical-triangle map; pdf = 1/Ω.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::SolidAnglePolygon};
+    /// // Uniform in solid angle: the share of rays through the unit square inside the
+    /// // hexagon (R = 1) at h = 1 is Ω_square/Ω_hex, Ω_square = 4·asin(1/5).
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 1.0))
+    ///     .collect();
+    /// let s = SolidAnglePolygon::new(DVec3::ZERO, &Polygon::new(hex)?)?;
+    /// let n = 200;
+    /// let hits = (0..n * n)
+    ///     .map(|i| s.sample([((i / n) as f64 + 0.5) / n as f64, ((i % n) as f64 + 0.5) / n as f64]))
+    ///     .filter(|d| (d.dir.x / d.dir.z).abs() < 0.5 && (d.dir.y / d.dir.z).abs() < 0.5)
+    ///     .count();
+    /// let share = 4.0 * 0.2f64.asin() / s.solid_angle();
+    /// assert!((hits as f64 / (n * n) as f64 - share).abs() < 5e-3);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         let (k, u0) = pick(&self.cdf, u[0]);
@@ -156,6 +189,21 @@ impl SolidAnglePolygon {
 
     /// Uniform direction as [`SolidAnglePolygon::sample`] but with Arvo's 1995 map in
     /// the chosen triangle (the `spherical-triangle-arvo` estimator); pdf = 1/Ω.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::SolidAnglePolygon};
+    /// // On a large polygon Arvo's map gives the stable map's directions and pdf 1/Ω.
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 1.0))
+    ///     .collect();
+    /// let s = SolidAnglePolygon::new(DVec3::ZERO, &Polygon::new(hex)?)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.5]] {
+    ///     assert!((s.sample_arvo(u).dir - s.sample(u).dir).length() < 1e-12);
+    ///     assert!((s.sample_arvo(u).pdf - 1.0 / s.solid_angle()).abs() < 1e-15);
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
         let (k, u0) = pick(&self.cdf, u[0]);
@@ -168,6 +216,24 @@ impl SolidAnglePolygon {
 
     /// The pdf: 1/Ω inside the polygon's spherical image (for fan triangles below
     /// 1e-3 sr, sampled by area, (Ωₖ/Ω) r²/(Aₖ |cosθₒ|)), 0 outside.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::SolidAnglePolygon};
+    /// // ∫ pdf dω = 1 over the unit square 1 above P, as an area integral
+    /// // (dω = cosθₒ dA / r²) by midpoints.
+    /// let square = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let s = SolidAnglePolygon::new(DVec3::ZERO, &poly)?;
+    /// let n = 200;
+    /// let mid = |k: usize| (k as f64 + 0.5) / n as f64 - 0.5;
+    /// let integral = (0..n * n)
+    ///     .map(|i| DVec3::new(mid(i / n), mid(i % n), 1.0))
+    ///     .map(|x| s.pdf(x.normalize()) * x.z / x.length().powi(3))
+    ///     .sum::<f64>() / (n * n) as f64;
+    /// assert!((integral - 1.0).abs() < 1e-4);
+    /// assert_eq!(s.pdf(-DVec3::Z), 0.0);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
         match self.triangles.iter().position(|t| t.contains(dir)) {
@@ -177,6 +243,21 @@ impl SolidAnglePolygon {
     }
 
     /// Inverse of [`SolidAnglePolygon::sample`]; `None` outside.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::SolidAnglePolygon};
+    /// let hex: Vec<DVec3> = (0..6)
+    ///     .map(|k| (k as f64 * std::f64::consts::FRAC_PI_3).sin_cos())
+    ///     .map(|(s, c)| DVec3::new(c, s, 1.0))
+    ///     .collect();
+    /// let s = SolidAnglePolygon::new(DVec3::new(0.3, -0.2, 0.0), &Polygon::new(hex)?)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.55, 0.5]] {
+    ///     let back = s.invert(s.sample(u).dir).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// assert_eq!(s.invert(-DVec3::Z), None);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
         let k = self.triangles.iter().position(|t| t.contains(dir))?;

@@ -143,6 +143,20 @@ impl ProjectedPolygon {
     /// `polygon: below the receiver's horizon (zero projected solid angle)`;
     /// `point: sees the polygon too thin or too close to grazing to sample its projected
     /// solid angle`.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::ProjectedPolygon};
+    /// // The unit square 1 above the receiver: E⊥ = 4·s·atan(s), s = X/√(1 + X²),
+    /// // X = 0.5 (four corner rectangles).
+    /// let square = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let s = ProjectedPolygon::new(DVec3::ZERO, DVec3::Z, &poly)?;
+    /// let k = 0.5 / 1.25f64.sqrt();
+    /// assert!((s.projected_solid_angle() - 4.0 * k * k.atan()).abs() < 1e-14);
+    /// // Seen by a receiver facing down it is below the horizon.
+    /// assert!(ProjectedPolygon::new(DVec3::ZERO, -DVec3::Z, &poly).is_err());
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     pub fn new(p: DVec3, n: DVec3, poly: &Polygon) -> Result<Self> {
         finite_vec("point", p)?;
         let frame = Frame::from_unit_normal(unit("normal", n)?);
@@ -309,6 +323,21 @@ impl ProjectedPolygon {
 
     /// A direction (world space) with pdf cosθ/E⊥ over the clipped polygon.
     /// The pdf is 0 for a sample exactly on the horizon (valid, zero contribution).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::ProjectedPolygon};
+    /// // pdf ∝ cosθ: the estimate cosθ/pdf of E⊥ (L = 1) is exact for every sample,
+    /// // E⊥ = 4·s·atan(s), s = X/√(1 + X²), X = 0.5.
+    /// let square = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let s = ProjectedPolygon::new(DVec3::ZERO, DVec3::Z, &poly)?;
+    /// let k = 0.5 / 1.25f64.sqrt();
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.5]] {
+    ///     let d = s.sample(u);
+    ///     assert!((d.dir.z / d.pdf - 4.0 * k * k.atan()).abs() < 1e-12);
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         let local = match &self.mode {
@@ -367,6 +396,24 @@ impl ProjectedPolygon {
     }
 
     /// The pdf max(0, cosθ)/E⊥ inside the clipped polygon, 0 outside.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::ProjectedPolygon};
+    /// // ∫ pdf dω = 1, as an area integral (dω = cosθₒ dA / r²) by midpoints.
+    /// let square = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let s = ProjectedPolygon::new(DVec3::ZERO, DVec3::Z, &poly)?;
+    /// let n = 200;
+    /// let mid = |k: usize| (k as f64 + 0.5) / n as f64 - 0.5;
+    /// let integral = (0..n * n)
+    ///     .map(|i| DVec3::new(mid(i / n), mid(i % n), 1.0))
+    ///     .map(|x| s.pdf(x.normalize()) * x.z / x.length().powi(3))
+    ///     .sum::<f64>() / (n * n) as f64;
+    /// assert!((integral - 1.0).abs() < 1e-4);
+    /// let d = s.sample([0.3, 0.7]);
+    /// assert!((s.pdf(d.dir) - d.pdf).abs() < 1e-12);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
         let d = self.frame.to_local(dir);
@@ -378,6 +425,20 @@ impl ProjectedPolygon {
     }
 
     /// Inverse of [`ProjectedPolygon::sample`] for a world direction; `None` outside.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::polygon::ProjectedPolygon};
+    /// // A receiver tilted so that its normal misses the square (the azimuth map).
+    /// let square = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)];
+    /// let poly = Polygon::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 1.0)).collect())?;
+    /// let s = ProjectedPolygon::new(DVec3::ZERO, DVec3::new(1.0, 0.0, 1.0), &poly)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.5]] {
+    ///     let back = s.invert(s.sample(u).dir).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// assert_eq!(s.invert(-DVec3::Z), None);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
         let d = self.frame.to_local(crate::geometry::try_unit(dir)?);

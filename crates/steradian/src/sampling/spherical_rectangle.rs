@@ -163,6 +163,15 @@ impl SphericalRectangle {
     }
 
     /// The solid angle Ω in sr.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_rectangle::SphericalRectangle};
+    /// // A 2 × 2 square centred 1 above P is a cube face: Ω = 4π/6.
+    /// let face = Rectangle::new(DVec3::new(-1.0, -1.0, 1.0), [2.0 * DVec3::X, 2.0 * DVec3::Y])?;
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &face)?;
+    /// assert!((s.solid_angle() - 4.0 * std::f64::consts::PI / 6.0).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn solid_angle(&self) -> f64 {
         self.solid_angle
@@ -176,6 +185,18 @@ impl SphericalRectangle {
 
     /// The point on the rectangle for u (Ureña et al. 2013, Algorithm 1); uniform in
     /// solid angle with pdf 1/Ω sr⁻¹.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_rectangle::SphericalRectangle};
+    /// // u₀ cuts the sub-rectangle [x₀, x_u] × [y₀, y₁] of solid angle u₀Ω.
+    /// let corner = DVec3::new(-0.5, -0.5, 1.0);
+    /// let r = Rectangle::new(corner, [DVec3::X, DVec3::Y])?;
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &r)?;
+    /// let x_u = s.sample_point([0.3, 0.6]).x;
+    /// let sub = Rectangle::new(corner, [(x_u + 0.5) * DVec3::X, DVec3::Y])?;
+    /// assert!((sub.solid_angle(DVec3::ZERO)? - 0.3 * s.solid_angle()).abs() < 1e-12);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample_point(&self, u: [f64; 2]) -> DVec3 {
         if let Some(s) = &self.small {
@@ -206,6 +227,20 @@ impl SphericalRectangle {
     }
 
     /// The sampled direction and its pdf 1/Ω (r²/(A |cosθₒ|) below 1e-3 sr).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_rectangle::SphericalRectangle};
+    /// // The unit square 1 above P: pdf 1/Ω with Ω = 4·asin(1/5); every ray hits it.
+    /// let r = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::X, DVec3::Y])?;
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &r)?;
+    /// for u in [[0.3, 0.6], [0.99, 0.01], [0.5, 0.5]] {
+    ///     let d = s.sample(u);
+    ///     assert!((d.pdf - 1.0 / (4.0 * 0.2f64.asin())).abs() < 1e-14);
+    ///     let hit = d.dir / d.dir.z; // where the ray meets z = 1
+    ///     assert!(hit.x.abs() <= 0.5 + 1e-12 && hit.y.abs() <= 0.5 + 1e-12);
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         if let Some(s) = &self.small {
@@ -273,6 +308,16 @@ impl SphericalRectangle {
 
     /// Whether the ray from P along `dir` hits the rectangle (bounds within 1e-12 of
     /// the rectangle's size).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_rectangle::SphericalRectangle};
+    /// let r = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::X, DVec3::Y])?;
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &r)?;
+    /// assert!(s.contains(DVec3::new(0.4, -0.4, 1.0).normalize())); // meets z = 1 inside
+    /// assert!(!s.contains(DVec3::new(0.6, 0.0, 1.0).normalize())); // beyond the edge x = 0.5
+    /// assert!(!s.contains(-DVec3::Z)); // away from the plane
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn contains(&self, dir: DVec3) -> bool {
         if let Some(s) = &self.small {
@@ -286,6 +331,22 @@ impl SphericalRectangle {
 
     /// The pdf: 1/Ω for directions towards the rectangle (r²/(A |cosθₒ|) below
     /// 1e-3 sr), else 0.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_rectangle::SphericalRectangle};
+    /// // ∫ pdf dω = 1, as an area integral (dω = cosθₒ dA / r²) by midpoints.
+    /// let r = Rectangle::new(DVec3::new(-0.5, -0.5, 1.0), [DVec3::X, DVec3::Y])?;
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &r)?;
+    /// let n = 200;
+    /// let mid = |k: usize| (k as f64 + 0.5) / n as f64 - 0.5;
+    /// let integral = (0..n * n)
+    ///     .map(|i| DVec3::new(mid(i / n), mid(i % n), 1.0))
+    ///     .map(|x| s.pdf(x.normalize()) * x.z / x.length().powi(3))
+    ///     .sum::<f64>() / (n * n) as f64;
+    /// assert!((integral - 1.0).abs() < 1e-4);
+    /// assert_eq!(s.pdf(-DVec3::Z), 0.0);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
         if let Some(s) = &self.small {
@@ -301,6 +362,18 @@ impl SphericalRectangle {
     /// The u that [`SphericalRectangle::sample`] maps to `dir`; `None` when the ray
     /// misses the rectangle. u₀ is the sub-rectangle's angle sum g₀′ + g₁′ + g₂ + g₃ − 2π
     /// over Ω, u₁ = (h − h₀)/(h₁ − h₀).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_rectangle::SphericalRectangle};
+    /// let r = Rectangle::new(DVec3::new(-1.0, 0.0, 2.0), [DVec3::X, DVec3::new(0.0, 2.0, 1.0)])?;
+    /// let s = SphericalRectangle::new(DVec3::ZERO, &r)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.05, 0.5]] {
+    ///     let back = s.invert(s.sample(u).dir).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// assert_eq!(s.invert(-DVec3::Z), None);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
         if let Some(s) = &self.small {

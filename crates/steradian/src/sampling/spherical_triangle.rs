@@ -157,6 +157,15 @@ impl SphericalTriangle {
     }
 
     /// The solid angle Ω in sr (Van Oosterom–Strackee, accurate for any size).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// // A face of a regular tetrahedron seen from its centre: 4π/4 = π.
+    /// let v = [(1.0, 1.0, 1.0), (1.0, -1.0, -1.0), (-1.0, 1.0, -1.0)].map(DVec3::from);
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &Triangle::new(v)?)?;
+    /// assert!((s.solid_angle() - std::f64::consts::PI).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn solid_angle(&self) -> f64 {
         self.solid_angle
@@ -164,6 +173,15 @@ impl SphericalTriangle {
 
     /// The solid angle by Girard's angle sum α + β + γ − π, as Arvo's map uses it
     /// (loses its relative precision for small triangles; kept for comparison).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// // The octant X, Y, Z: three right angles, 3π/2 − π = π/2.
+    /// let t = Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?;
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &t)?;
+    /// assert!((s.girard_solid_angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn girard_solid_angle(&self) -> f64 {
         self.arvo_area
@@ -171,6 +189,18 @@ impl SphericalTriangle {
 
     /// Whether the triangle subtends less than [`SMALL_SOLID_ANGLE`] and is sampled by
     /// area with the exact pdf r²/(A |cosθₒ|) instead of uniformly in solid angle.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// // Legs 0.01 seen head-on from 10 away: Ω ≈ A/r² = 5e-5/100 = 5e-7 sr < 1e-3 sr.
+    /// let (x, y) = (DVec3::new(0.01, 0.0, 10.0), DVec3::new(0.0, 0.01, 10.0));
+    /// let tiny = Triangle::new([10.0 * DVec3::Z, x, y])?;
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &tiny)?;
+    /// assert!(s.is_small() && (s.solid_angle() - 5e-7).abs() < 1e-9);
+    /// let octant = Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?;
+    /// assert!(!SphericalTriangle::new(DVec3::ZERO, &octant)?.is_small());
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn is_small(&self) -> bool {
         self.small.is_some()
@@ -191,6 +221,20 @@ impl SphericalTriangle {
 
     /// Uniform direction in the spherical triangle by the stable map (see the module
     /// doc); pdf = 1/Ω sr⁻¹ (below 1e-3 sr an area point, pdf r²/(A |cosθₒ|)). Finite for every u ∈ [0, 1]².
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// // The octant X, Y, Z: pdf 1/(π/2); by symmetry a third of the directions have z
+    /// // as their largest coordinate (a 100 × 100 grid of u).
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?)?;
+    /// let mid = |k: usize| (k as f64 + 0.5) / 100.0;
+    /// let grid = (0..10_000).map(|i| [mid(i / 100), mid(i % 100)]);
+    /// let dirs: Vec<DirectionSample> = grid.map(|u| s.sample(u)).collect();
+    /// assert!(dirs.iter().all(|d| (d.pdf - 2.0 / std::f64::consts::PI).abs() < 1e-15));
+    /// let top = dirs.iter().filter(|d| d.dir.z > d.dir.x.max(d.dir.y)).count();
+    /// assert!((top as f64 / 10_000.0 - 1.0 / 3.0).abs() < 5e-3);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample(&self, u: [f64; 2]) -> DirectionSample {
         if let Some(s) = &self.small {
@@ -238,6 +282,17 @@ impl SphericalTriangle {
     /// quotient q of his paper); pdf = 1/Ω sr⁻¹. Clamped so that it never returns a
     /// NaN, but for small triangles (Ω ≲ 1e-4 sr) the angle-sum cancellation makes its
     /// samples drift from uniform: use [`SphericalTriangle::sample`].
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// // On a large triangle Arvo's map gives the stable map's directions.
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.5]] {
+    ///     assert!((s.sample_arvo(u).dir - s.sample(u).dir).length() < 1e-12);
+    ///     assert!((s.sample_arvo(u).pdf - 2.0 / std::f64::consts::PI).abs() < 1e-15);
+    /// }
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn sample_arvo(&self, u: [f64; 2]) -> DirectionSample {
         if let Some(s) = &self.small {
@@ -268,6 +323,14 @@ impl SphericalTriangle {
     }
 
     /// Whether the unit direction lies in the spherical triangle (within 1e-12).
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?)?;
+    /// assert!(s.contains(DVec3::ONE.normalize())); // the octant's centre
+    /// assert!(!s.contains(DVec3::new(-1.0, 1.0, 1.0).normalize())); // another octant
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn contains(&self, dir: DVec3) -> bool {
         if let Some(s) = &self.small {
@@ -280,6 +343,21 @@ impl SphericalTriangle {
     }
 
     /// The pdf of both maps: 1/Ω inside the triangle, 0 outside.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// use std::f64::consts::FRAC_PI_2;
+    /// // ∫ pdf sinθ dθ dφ over the octant θ, φ ∈ [0, π/2] is 1 (midpoints).
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &Triangle::new([DVec3::X, DVec3::Y, DVec3::Z])?)?;
+    /// let (n, h) = (200, FRAC_PI_2 / 200.0);
+    /// let integral: f64 = (0..n * n)
+    ///     .map(|i| (((i / n) as f64 + 0.5) * h, ((i % n) as f64 + 0.5) * h))
+    ///     .map(|(t, p)| s.pdf(DVec3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos())) * t.sin())
+    ///     .sum::<f64>() * h * h;
+    /// assert!((integral - 1.0).abs() < 1e-4);
+    /// assert_eq!(s.pdf(-DVec3::X), 0.0);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
         if let Some(s) = &self.small {
@@ -294,6 +372,18 @@ impl SphericalTriangle {
 
     /// The u that maps to `dir` (unit) under [`SphericalTriangle::sample`] (and, in
     /// exact arithmetic, [`SphericalTriangle::sample_arvo`]); `None` outside.
+    ///
+    /// ```
+    /// use steradian::{prelude::*, sampling::spherical_triangle::SphericalTriangle};
+    /// let t = Triangle::new([DVec3::new(1.0, 0.0, 1.0), DVec3::new(0.0, 2.0, 1.5), DVec3::Z])?;
+    /// let s = SphericalTriangle::new(DVec3::ZERO, &t)?;
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.05, 0.5]] {
+    ///     let back = s.invert(s.sample(u).dir).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// assert_eq!(s.invert(-DVec3::Z), None);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
         if let Some(s) = &self.small {

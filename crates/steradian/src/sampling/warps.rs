@@ -55,6 +55,15 @@ pub fn sample_concentric_disk(u: [f64; 2]) -> DVec2 {
 
 /// Inverse of [`sample_concentric_disk`]: the u ∈ [0, 1]² that maps to the disk point
 /// `p`; `None` when |p| > 1 (beyond rounding).
+///
+/// ```
+/// use steradian::{DVec2, sampling::warps::{invert_concentric_disk, sample_concentric_disk}};
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.95], [0.05, 0.4]] {
+///     let back = invert_concentric_disk(sample_concentric_disk(u)).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_concentric_disk(DVec2::new(0.8, 0.8)), None); // |p| > 1
+/// ```
 #[must_use]
 pub fn invert_concentric_disk(p: DVec2) -> Option<[f64; 2]> {
     let rad = p.length();
@@ -95,12 +104,27 @@ pub fn sample_uniform_sphere(u: [f64; 2]) -> DirectionSample {
 }
 
 /// The pdf of [`sample_uniform_sphere`], 1/(4π) sr⁻¹ for every direction.
+///
+/// ```
+/// use steradian::sampling::warps::{sample_uniform_sphere, uniform_sphere_pdf};
+/// // A constant pdf over the whole sphere of 4π sr integrates to 1.
+/// assert!((4.0 * std::f64::consts::PI * uniform_sphere_pdf() - 1.0).abs() < 1e-15);
+/// assert_eq!(sample_uniform_sphere([0.3, 0.8]).pdf, uniform_sphere_pdf());
+/// ```
 #[must_use]
 pub fn uniform_sphere_pdf() -> f64 {
     0.25 / PI
 }
 
 /// Inverse of [`sample_uniform_sphere`] for a unit direction.
+///
+/// ```
+/// use steradian::sampling::warps::{invert_uniform_sphere, sample_uniform_sphere};
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.001, 0.5], [0.75, 0.99]] {
+///     let back = invert_uniform_sphere(sample_uniform_sphere(u).dir).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// ```
 #[must_use]
 pub fn invert_uniform_sphere(dir: DVec3) -> Option<[f64; 2]> {
     if !dir.is_finite() {
@@ -128,12 +152,34 @@ pub fn sample_uniform_hemisphere(u: [f64; 2]) -> DirectionSample {
 }
 
 /// The pdf of [`sample_uniform_hemisphere`]: 1/(2π) for z ≥ 0, else 0.
+///
+/// ```
+/// use steradian::{DVec3, sampling::warps::{sample_uniform_hemisphere, uniform_hemisphere_pdf}};
+/// // ∫ pdf dω over the whole sphere (dω = dz dφ, midpoints in z = cosθ) is 1.
+/// let n = 1000;
+/// let z = (0..n).map(|i| -1.0 + 2.0 * (i as f64 + 0.5) / n as f64);
+/// let dirs = z.map(|z: f64| DVec3::new((1.0 - z * z).sqrt(), 0.0, z));
+/// let sum: f64 = dirs.map(uniform_hemisphere_pdf).sum();
+/// let integral = sum * std::f64::consts::TAU * 2.0 / n as f64;
+/// assert!((integral - 1.0).abs() < 1e-12);
+/// let s = sample_uniform_hemisphere([0.3, 0.8]);
+/// assert_eq!(s.pdf, uniform_hemisphere_pdf(s.dir));
+/// ```
 #[must_use]
 pub fn uniform_hemisphere_pdf(dir: DVec3) -> f64 {
     if dir.z >= 0.0 { 0.5 / PI } else { 0.0 }
 }
 
 /// Inverse of [`sample_uniform_hemisphere`]; `None` below the horizon.
+///
+/// ```
+/// use steradian::{DVec3, sampling::warps::{invert_uniform_hemisphere, sample_uniform_hemisphere}};
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.01, 0.5]] {
+///     let back = invert_uniform_hemisphere(sample_uniform_hemisphere(u).dir).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_uniform_hemisphere(-DVec3::Z), None);
+/// ```
 #[must_use]
 pub fn invert_uniform_hemisphere(dir: DVec3) -> Option<[f64; 2]> {
     if !(dir.z >= 0.0) {
@@ -168,12 +214,34 @@ pub fn sample_cosine_hemisphere(u: [f64; 2]) -> DirectionSample {
 }
 
 /// The pdf of both cosine samplers: max(0, cosθ)/π = max(0, z)/π sr⁻¹.
+///
+/// ```
+/// use steradian::{DVec3, sampling::warps::{cosine_hemisphere_pdf, sample_cosine_hemisphere}};
+/// // ∫ max(0, z)/π dω over the sphere (dω = dz dφ, midpoints in z = cosθ) is 1.
+/// let n = 1000;
+/// let z = (0..n).map(|i| -1.0 + 2.0 * (i as f64 + 0.5) / n as f64);
+/// let dirs = z.map(|z: f64| DVec3::new(0.0, (1.0 - z * z).sqrt(), z));
+/// let sum: f64 = dirs.map(cosine_hemisphere_pdf).sum();
+/// let integral = sum * std::f64::consts::TAU * 2.0 / n as f64;
+/// assert!((integral - 1.0).abs() < 1e-12);
+/// let s = sample_cosine_hemisphere([0.3, 0.8]);
+/// assert!((s.pdf - cosine_hemisphere_pdf(s.dir)).abs() < 1e-15);
+/// ```
 #[must_use]
 pub fn cosine_hemisphere_pdf(dir: DVec3) -> f64 {
     dir.z.max(0.0) / PI
 }
 
 /// Inverse of [`sample_cosine_hemisphere`]; `None` below the horizon.
+///
+/// ```
+/// use steradian::{DVec3, sampling::warps::{invert_cosine_hemisphere, sample_cosine_hemisphere}};
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.5, 0.98], [0.45, 0.52]] {
+///     let back = invert_cosine_hemisphere(sample_cosine_hemisphere(u).dir).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_cosine_hemisphere(DVec3::new(0.6, 0.0, -0.8)), None);
+/// ```
 #[must_use]
 pub fn invert_cosine_hemisphere(dir: DVec3) -> Option<[f64; 2]> {
     if !(dir.z >= 0.0) {
@@ -204,6 +272,14 @@ pub fn sample_cosine_hemisphere_polar(u: [f64; 2]) -> DirectionSample {
 
 /// Inverse of [`sample_cosine_hemisphere_polar`]: u₀ = x² + y², u₁ = φ/(2π);
 /// `None` below the horizon.
+///
+/// ```
+/// use steradian::sampling::warps::{invert_cosine_hemisphere_polar, sample_cosine_hemisphere_polar};
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.01, 0.5]] {
+///     let back = invert_cosine_hemisphere_polar(sample_cosine_hemisphere_polar(u).dir).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// ```
 #[must_use]
 pub fn invert_cosine_hemisphere_polar(dir: DVec3) -> Option<[f64; 2]> {
     if !(dir.z >= 0.0) {
@@ -291,6 +367,14 @@ impl Cone {
     }
 
     /// The solid angle Ω = 2π(1 − cosα), in sr.
+    ///
+    /// ```
+    /// use steradian::sampling::warps::Cone;
+    /// // α = 60°: Ω = 2π(1 − cos 60°) = π; the hemisphere (α = 90°) is 2π.
+    /// let pi = std::f64::consts::PI;
+    /// assert!((Cone::new(pi / 3.0).unwrap().solid_angle() - pi).abs() < 1e-15);
+    /// assert!((Cone::new(pi / 2.0).unwrap().solid_angle() - 2.0 * pi).abs() < 1e-14);
+    /// ```
     #[must_use]
     pub fn solid_angle(&self) -> f64 {
         TAU * self.one_minus_cos
@@ -318,6 +402,20 @@ impl Cone {
     }
 
     /// The pdf of [`Cone::sample`]: 1/Ω inside the cone (1 − cosθ ≤ 1 − cosα), else 0.
+    ///
+    /// ```
+    /// use steradian::{DVec3, sampling::warps::Cone};
+    /// // α = 60°: ∫ pdf dω over the sphere (dω = dz dφ, midpoints in z = cosθ) is 1.
+    /// let cone = Cone::new(std::f64::consts::FRAC_PI_3).unwrap();
+    /// let n = 1000;
+    /// let z = (0..n).map(|i| -1.0 + 2.0 * (i as f64 + 0.5) / n as f64);
+    /// let dirs = z.map(|z: f64| DVec3::new((1.0 - z * z).sqrt(), 0.0, z));
+    /// let sum: f64 = dirs.map(|d| cone.pdf(d)).sum();
+    /// let integral = sum * std::f64::consts::TAU * 2.0 / n as f64;
+    /// assert!((integral - 1.0).abs() < 1e-12);
+    /// let s = cone.sample([0.3, 0.8]);
+    /// assert_eq!(s.pdf, cone.pdf(s.dir));
+    /// ```
     #[must_use]
     pub fn pdf(&self, dir: DVec3) -> f64 {
         if one_minus_z(dir) <= self.one_minus_cos {
@@ -329,6 +427,16 @@ impl Cone {
 
     /// Inverse of [`Cone::sample`]: u₀ = (1 − cosθ)/(1 − cosα) with 1 − cosθ computed
     /// without cancellation; `None` outside the cone.
+    ///
+    /// ```
+    /// use steradian::{DVec3, sampling::warps::Cone};
+    /// let cone = Cone::new(0.01).unwrap();
+    /// for u in [[0.3, 0.7], [0.9, 0.1], [0.001, 0.5]] {
+    ///     let back = cone.invert(cone.sample(u).dir).unwrap();
+    ///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+    /// }
+    /// assert_eq!(cone.invert(DVec3::X), None); // 90° off the axis
+    /// ```
     #[must_use]
     pub fn invert(&self, dir: DVec3) -> Option<[f64; 2]> {
         let u0 = one_minus_z(dir) / self.one_minus_cos;
@@ -370,6 +478,19 @@ pub fn sample_theta_phi(u: [f64; 2]) -> DirectionSample {
 
 /// The pdf of [`sample_theta_phi`]: 1/(π² sinθ) on the upper hemisphere (+∞ at the
 /// pole), 0 below the horizon.
+///
+/// ```
+/// use steradian::{DVec3, sampling::warps::{sample_theta_phi, theta_phi_pdf}};
+/// // ∫ pdf dω = ∫∫ pdf sinθ dθ dφ over the hemisphere is 1 (midpoints in θ).
+/// let n = 1000;
+/// let theta = (0..n).map(|i| (i as f64 + 0.5) / n as f64 * std::f64::consts::FRAC_PI_2);
+/// let integrand = theta.map(|t: f64| theta_phi_pdf(DVec3::new(t.sin(), 0.0, t.cos())) * t.sin());
+/// let sum: f64 = integrand.sum();
+/// let integral = sum * std::f64::consts::FRAC_PI_2 / n as f64 * std::f64::consts::TAU;
+/// assert!((integral - 1.0).abs() < 1e-12);
+/// let s = sample_theta_phi([0.3, 0.8]);
+/// assert!((s.pdf - theta_phi_pdf(s.dir)).abs() < 1e-14);
+/// ```
 #[must_use]
 pub fn theta_phi_pdf(dir: DVec3) -> f64 {
     if !(dir.z >= 0.0) {
@@ -385,6 +506,15 @@ pub fn theta_phi_pdf(dir: DVec3) -> f64 {
 
 /// Inverse of [`sample_theta_phi`]: u₀ = θ/(π/2) with θ = atan2(√(x² + y²), z);
 /// `None` below the horizon.
+///
+/// ```
+/// use steradian::{DVec3, sampling::warps::{invert_theta_phi, sample_theta_phi}};
+/// for u in [[0.3, 0.7], [0.9, 0.1], [0.01, 0.5]] {
+///     let back = invert_theta_phi(sample_theta_phi(u).dir).unwrap();
+///     assert!((back[0] - u[0]).abs() < 1e-12 && (back[1] - u[1]).abs() < 1e-12);
+/// }
+/// assert_eq!(invert_theta_phi(-DVec3::Z), None);
+/// ```
 #[must_use]
 pub fn invert_theta_phi(dir: DVec3) -> Option<[f64; 2]> {
     if !(dir.z >= 0.0) {
@@ -403,6 +533,17 @@ pub fn invert_theta_phi(dir: DVec3) -> Option<[f64; 2]> {
 /// π² · (1/π²) ∫₀^{2π} ∫₀^{π/2} f dθ dφ = ∫∫ f dθ dφ instead of ∫ f dω = ∫∫ f sinθ dθ dφ:
 /// it over-weights the horizon and under-weights the zenith.
 /// See [`naive_theta_phi_limit_uniform_sky`] for what it gives for a uniform sky.
+///
+/// ```
+/// use steradian::sampling::warps::{sample_theta_phi, sample_theta_phi_naive};
+/// // The same direction as the correct sampler, but its "pdf" lacks the 1/sinθ:
+/// // the true pdf per steradian there is 1/(π² sinθ), θ = u₀·π/2.
+/// let (u, pi) = ([0.3, 0.8], std::f64::consts::PI);
+/// let (naive, right) = (sample_theta_phi_naive(u), sample_theta_phi(u));
+/// assert_eq!(naive.dir, right.dir);
+/// assert!((naive.pdf - 1.0 / (pi * pi)).abs() < 1e-16);
+/// assert!((right.pdf - 1.0 / (pi * pi * (0.3 * pi / 2.0).sin())).abs() < 1e-15);
+/// ```
 #[must_use]
 pub fn sample_theta_phi_naive(u: [f64; 2]) -> DirectionSample {
     DirectionSample {
@@ -413,6 +554,15 @@ pub fn sample_theta_phi_naive(u: [f64; 2]) -> DirectionSample {
 
 /// The wrong "pdf" of [`sample_theta_phi_naive`]: the constant 1/π² (a density in
 /// (θ, φ), not per steradian).
+///
+/// ```
+/// use steradian::sampling::warps::naive_theta_phi_pdf;
+/// use std::f64::consts::{FRAC_PI_2, PI, TAU};
+/// // Over the (θ, φ) rectangle [0, π/2] × [0, 2π] it integrates to 1 …
+/// assert!((naive_theta_phi_pdf() * FRAC_PI_2 * TAU - 1.0).abs() < 1e-15);
+/// // … but per steradian (dω = sinθ dθ dφ, ∫ sinθ dθ = 1) only to 2π/π² = 2/π.
+/// assert!((naive_theta_phi_pdf() * TAU - 2.0 / PI).abs() < 1e-15);
+/// ```
 #[must_use]
 pub fn naive_theta_phi_pdf() -> f64 {
     1.0 / (PI * PI)
@@ -436,6 +586,19 @@ pub fn naive_theta_phi_limit_uniform_sky(l0: f64) -> f64 {
 /// What the naive (θ, φ) estimator of E converges to for a cap sky (L = L₀ for θ < α,
 /// 0 beyond, α ∈ [0, π/2]): ∫₀^{2π} ∫₀^{α} L₀ cosθ dθ dφ = 2π L₀ sinα, against the
 /// true E = π L₀ sin²α (W m⁻²).
+///
+/// ```
+/// use steradian::sampling::warps::{naive_theta_phi_limit_cap_sky, sample_theta_phi_naive};
+/// // Run the naive estimator f/pdf, f = L₀ cosθ inside the cap, on 1e5 stratified u₀.
+/// let (l0, alpha, n) = (1.0, 0.5f64, 100_000);
+/// let est = (0..n)
+///     .map(|i| sample_theta_phi_naive([(i as f64 + 0.5) / n as f64, 0.0]))
+///     .map(|s| if s.dir.z > alpha.cos() { l0 * s.dir.z / s.pdf } else { 0.0 })
+///     .sum::<f64>() / n as f64;
+/// assert!((est - naive_theta_phi_limit_cap_sky(l0, alpha)).abs() < 1e-3);
+/// // 2πL₀ sinα, far from the true E = πL₀ sin²α.
+/// assert!((est - std::f64::consts::TAU * alpha.sin()).abs() < 1e-3);
+/// ```
 #[must_use]
 pub fn naive_theta_phi_limit_cap_sky(l0: f64, alpha: f64) -> f64 {
     TAU * l0 * alpha.clamp(0.0, FRAC_PI_2).sin_p()

@@ -191,6 +191,22 @@ impl Scene {
     /// emitter nor inside (or on) a sphere emitter. The unit normals of the receiver and
     /// of disks count as the normals "as written" (see [`Scene::to_toml_string`]).
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// let receiver = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// let sky = Sky::new(SkyModel::Uniform, 1.0)?;
+    /// // A disk R = 1 at h = 1, L = 3, hides the sky where it is seen: its
+    /// // E⊥ = π·R²/(h² + R²) = π/2, so E = π·1 − 1·π/2 + 3·π/2 = 2π.
+    /// let disk = Disk::new(DVec3::Z, -DVec3::Z, 1.0)?;
+    /// let scene = Scene::new(receiver, Some(sky), vec![Emitter::new(disk.into(), 3.0, true)?])?;
+    /// assert!((scene.evaluate()?.irradiance - std::f64::consts::TAU).abs() < 1e-14);
+    /// // A lamp through the receiver point is refused.
+    /// let floor = Rectangle::new(DVec3::new(-1.0, -1.0, 0.0), [DVec3::X, DVec3::Y])?;
+    /// let e = Scene::new(receiver, None, vec![Emitter::new(floor.into(), 1.0, true)?]);
+    /// assert_eq!(e.unwrap_err().to_string(), "emitter[0]: receiver lies on the emitter");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `emitter[i]: receiver lies on the emitter`,
     /// `emitter[i]: receiver is inside the sphere`.
@@ -233,6 +249,18 @@ impl Scene {
     /// The scene with `occluders` added after those it has: opaque shapes that emit
     /// nothing and hide what lies behind them (lamps and sky) as seen from the receiver.
     ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // A card at h = 0.5 over x ∈ [0, 0.3] hides the half x > 0 of the unit-square lamp
+    /// // at h = 1 (its shadow reaches x = 0.6 > 0.5): by symmetry E is half the lamp's
+    /// // E = 4L·s·atan(s), s = X/√(1 + X²), X = 0.5.
+    /// let card = Rectangle::new(DVec3::new(0.0, -0.3, 0.5), [DVec3::X * 0.3, DVec3::Y * 0.6])?;
+    /// let scene = Scene::unit_square().with_occluders(vec![card.into()])?;
+    /// let s = 0.5 / 1.25f64.sqrt();
+    /// assert!((scene.evaluate()?.irradiance - 2.0 * s * s.atan()).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// `occluder[i]: receiver lies on the occluder`,
     /// `occluder[i]: receiver is inside the sphere` (`i` counts all occluders).
@@ -256,6 +284,17 @@ impl Scene {
     /// The reference scene: receiver at the origin with normal +Z, a uniform L = 1
     /// two-sided unit square centred at (0, 0, 1) facing down (−Z). Exact
     /// E = 0.752274688454107 W m⁻² (four times Howell's corner factor, times π).
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // Four corner rectangles 0.5 × 0.5 at h = 1 (Howell's corner factor, X = Y = 0.5):
+    /// // E = 4L·s·atan(s), s = X/√(1 + X²); the square's Ω = 4·asin(a²/(a² + 4h²)).
+    /// let ev = Scene::unit_square().evaluate()?;
+    /// let s = 0.5 / 1.25f64.sqrt();
+    /// assert!((ev.irradiance - 4.0 * s * s.atan()).abs() < 1e-14);
+    /// assert!((ev.emitters[0].solid_angle - 4.0 * 0.2f64.asin()).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Panics
     /// Never: the scene is built from valid constants.
@@ -312,6 +351,22 @@ impl Scene {
     /// nothing; and the total E = Σ emitters + sky. An emitter that overlaps no other
     /// shape as seen from the receiver gets exactly the single-shape closed forms. A
     /// scene without emitters and sky has E = 0.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// use std::f64::consts::PI;
+    /// // A sphere R = 1 at d = 2 overhead (L = 2) under a uniform sky (L₀ = 1): the sphere's
+    /// // E⊥ = π(R/d)² = π/4 replaces that much sky, E = π − π/4 + 2·π/4 = 5π/4.
+    /// let receiver = Receiver::new(DVec3::ZERO, DVec3::Z)?;
+    /// let ball = Emitter::new(Sphere::new(2.0 * DVec3::Z, 1.0)?.into(), 2.0, true)?;
+    /// let sky = Sky::new(SkyModel::Uniform, 1.0)?;
+    /// let ev = Scene::new(receiver, Some(sky), vec![ball])?.evaluate()?;
+    /// assert!((ev.irradiance - 1.25 * PI).abs() < 1e-14);
+    /// assert!((ev.sky.unwrap().irradiance - 0.75 * PI).abs() < 1e-14);
+    /// // The sphere's Ω = 2π(1 − √(1 − (R/d)²)).
+    /// assert!((ev.emitters[0].solid_angle - 2.0 * PI * (1.0 - 0.75f64.sqrt())).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// Errors of the solid-angle and irradiance functions, prefixed with `emitter[i]`;

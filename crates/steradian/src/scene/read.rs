@@ -364,6 +364,27 @@ pub(super) fn check_placement(p: DVec3, shape: &Shape, prefix: &str, what: &str)
 impl Scene {
     /// Parses and validates a scene from TOML text (format in the [module docs](crate::scene)).
     ///
+    /// ```
+    /// use steradian::Scene;
+    /// let text = r#"
+    /// [receiver]
+    /// point = [0, 0, 0]
+    /// normal = [0, 0, 1]
+    ///
+    /// [[emitter]]
+    /// shape = "disk"
+    /// center = [0, 0, 2]
+    /// normal = [0, 0, -1]
+    /// radius = 1
+    /// "#;
+    /// // On the axis: E = πL·R²/(h² + R²) = π/5 (L = 1 by default).
+    /// let e = Scene::from_toml_str(text)?.evaluate()?.irradiance;
+    /// assert!((e - std::f64::consts::PI / 5.0).abs() < 1e-15);
+    /// let bad = Scene::from_toml_str(&text.replace("radius = 1", "radius = -1")).unwrap_err();
+    /// assert_eq!(bad.to_string(), "emitter[0].radius: must be > 0 (got -1)");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::Syntax`] (`line L, column C: invalid TOML: …`) for text that is not TOML;
     /// otherwise an [`Error::Invalid`] naming the field path: unknown fields, missing
@@ -430,6 +451,20 @@ impl Scene {
     /// it is opened, so reading never blocks and never reads more than the cap plus one
     /// byte. Memory stays bounded: the text and its parse tree for the largest file
     /// allowed (about 50 MB at most, measured).
+    ///
+    /// ```
+    /// use steradian::Scene;
+    /// let path = std::env::temp_dir().join(format!("steradian-doc-{}.toml", std::process::id()));
+    /// let text = "[receiver]\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n\n\
+    ///             [sky]\nmodel = \"cap\"\nradiance = 2.0\nhalf_angle = 0.5\n";
+    /// std::fs::write(&path, text)?;
+    /// let scene = Scene::from_path(&path);
+    /// std::fs::remove_file(&path)?;
+    /// // A cap sky of half-angle α: E = πL₀·sin²α.
+    /// let e = scene?.evaluate()?.irradiance;
+    /// assert!((e - 2.0 * std::f64::consts::PI * 0.5f64.sin().powi(2)).abs() < 1e-14);
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
     ///
     /// # Errors
     /// An [`Error::Invalid`] naming the path: `PATH: cannot read (…)` when the file cannot
