@@ -179,10 +179,19 @@ fn compare_json_lists_every_applicable_pair_with_the_contract_keys() {
                 "variance_per_sample",
                 "ns_per_sample",
                 "efficiency",
-                "ms_to_rel_1e-3"
+                "ms_to_rel_1e-3",
+                "error_basis"
             ]),
             "{r}"
         );
+        // How each row was measured follows its point set (README: compare).
+        let basis = r["error_basis"].as_str().unwrap();
+        let want: &[&str] = match r["points"].as_str().unwrap() {
+            "grid" => &["rule"],
+            "random" => &["iid", "exact"],
+            _ => &["RMSE over runs", "exact"],
+        };
+        assert!(want.contains(&basis), "{r}");
     }
     let naive = rows
         .iter()
@@ -200,6 +209,16 @@ fn compare_json_lists_every_applicable_pair_with_the_contract_keys() {
         proj["variance_per_sample"].as_f64().unwrap() < 1e-20,
         "projected sampling has (near) zero variance"
     );
+    assert_eq!(proj["error_basis"], "exact", "{proj}");
+    assert!(
+        proj["ms_to_rel_1e-3"].is_null() && proj["efficiency"].is_null(),
+        "an exact estimator has no time to 1e-3 or efficiency to report: {proj}"
+    );
+    let sobol_area = rows
+        .iter()
+        .find(|r| r["estimator"] == "area" && r["points"] == "sobol")
+        .unwrap();
+    assert_eq!(sobol_area["error_basis"], "RMSE over runs", "{sobol_area}");
 }
 
 #[test]

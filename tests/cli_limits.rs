@@ -263,9 +263,23 @@ fn efficiency_is_null_when_the_variance_was_not_measured() {
     );
     let v: Value = serde_json::from_str(&run.stdout).unwrap();
     for r in v["rows"].as_array().unwrap() {
-        // One sample per run: no sample variance, so no efficiency.
-        assert_eq!(r["variance_per_sample"].as_f64(), Some(0.0), "{r}");
-        assert!(r["efficiency"].is_null(), "{r}");
+        if r["error_basis"] == "iid" {
+            // One sample per run: no sample variance, so no efficiency.
+            assert_eq!(r["variance_per_sample"].as_f64(), Some(0.0), "{r}");
+            assert!(r["efficiency"].is_null(), "{r}");
+        } else {
+            // Jittered and Sobol' rows measure N·RMSE² over the two runs instead; where
+            // the two runs differ that is a measured variance with a finite efficiency.
+            assert_eq!(r["error_basis"], "RMSE over runs", "{r}");
+            let (var, ns) = (
+                r["variance_per_sample"].as_f64().unwrap(),
+                r["ns_per_sample"].as_f64().unwrap(),
+            );
+            match r["efficiency"].as_f64() {
+                Some(e) => assert!((e * var * ns * 1e-9 - 1.0).abs() < 1e-9, "{r}"),
+                None => assert!(var == 0.0 || ns == 0.0, "{r}"),
+            }
+        }
     }
     let csv = within(
         60,

@@ -193,7 +193,7 @@ fn unoccluded_parts_are_the_old_sum_of_parts() {
 #[test]
 fn quadrature_rules_see_the_nearest_surface_on_the_occlusion_cases() {
     use steradian::estimate::estimators::{EstimatorKind, build_quadrature};
-    use steradian::estimate::runs::Work;
+    use steradian::progressive::Work;
     let mut failures = Vec::new();
     for case in cases() {
         let id = case["id"].as_str().unwrap();

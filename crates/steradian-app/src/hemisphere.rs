@@ -4,7 +4,7 @@
 //! several 3-D views in one frame would share the sphere view's single uniform buffer.
 //!
 //! Only colour mapping and view projection happen here; the directions, pdfs and
-//! contributions come from the core's traces (`steradian::estimate::trace`).
+//! contributions come from the core's traces (`steradian::progressive::trace`).
 
 use std::sync::Arc;
 

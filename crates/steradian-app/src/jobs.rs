@@ -9,8 +9,9 @@
 //! the same bits: the core's jobs do not depend on how their work is sliced.
 
 use steradian::Result;
-use steradian::estimate::runs::{ConvergeJob, Row};
+use steradian::estimate::runs::Row;
 use steradian::estimate::study::{self, Spec};
+use steradian::progressive::ConvergeJob;
 use steradian::scene::Scene;
 use web_time::{Duration, Instant};
 

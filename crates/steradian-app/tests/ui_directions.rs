@@ -14,7 +14,7 @@ use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use glam::DVec3;
 use steradian::estimate::estimators::EstimatorKind;
 use steradian::estimate::study::{Spec, converge_job};
-use steradian::estimate::trace::{RunningEstimate, Tracer};
+use steradian::progressive::{RunningEstimate, Tracer};
 use steradian::sampling::points::PointSet;
 use steradian_app::format::readout_text;
 use steradian_app::lessons;

@@ -4,15 +4,15 @@ use crate::budget;
 use crate::output::{self, Table, num};
 use crate::study_args::Common;
 use steradian::estimate::estimators::EstimatorKind;
+use steradian::estimate::figures::ErrorBasis;
 use steradian::estimate::rows::{self, CompareRecord, CompareReport};
-use steradian::estimate::runs::search_budget;
 use steradian::estimate::study;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 
 /// The CSV header of `compare --csv` (the fields of [`CompareRecord`]).
-const CSV_HEADER: &str =
-    "estimator,points,mean,rmse,variance_per_sample,ns_per_sample,efficiency,ms_to_rel_1e-3";
+const CSV_HEADER: &str = "estimator,points,mean,rmse,variance_per_sample,ns_per_sample,efficiency,ms_to_rel_1e-3,\
+     error_basis";
 
 /// Arguments of `steradian compare`.
 #[derive(Debug, clap::Args)]
@@ -81,13 +81,16 @@ fn pairs(args: &Args, scene: &Scene) -> Result<Vec<(EstimatorKind, Option<PointS
     Ok(pairs)
 }
 
-/// Samples the pair evaluates: R runs of N for Monte Carlo, N nodes and the search's
-/// budget for a quadrature rule.
-fn pair_work(kind: EstimatorKind, samples: u64, runs: u32) -> u64 {
+/// Samples the pair evaluates: R runs of every level of [`study::compare_levels`] for
+/// Monte Carlo, each level's nodes once for a quadrature rule.
+fn pair_work(kind: EstimatorKind, points: Option<PointSet>, samples: u64, runs: u32) -> u64 {
+    let per_run = study::compare_levels(kind, points, samples)
+        .iter()
+        .fold(0_u64, |a, &n| a.saturating_add(n));
     if kind.is_quadrature() {
-        samples.saturating_add(search_budget(samples, runs))
+        per_run
     } else {
-        samples.saturating_mul(u64::from(runs))
+        per_run.saturating_mul(u64::from(runs))
     }
 }
 
@@ -100,7 +103,7 @@ pub fn run(args: &Args) -> Result<String, String> {
     let runs = args.common.runs;
     let work: Vec<u64> = pairs
         .iter()
-        .map(|(k, _)| pair_work(*k, args.samples, runs))
+        .map(|(k, p)| pair_work(*k, *p, args.samples, runs))
         .collect();
     let total = work.iter().fold(0_u64, |a, &w| a.saturating_add(w));
     budget::check(
@@ -150,6 +153,7 @@ pub fn run(args: &Args) -> Result<String, String> {
         "ns/sample",
         "efficiency",
         "ms to 1e-3",
+        "measured as",
     ]);
     for r in &out {
         table.row([
@@ -161,8 +165,17 @@ pub fn run(args: &Args) -> Result<String, String> {
             format!("{:.1}", r.ns_per_sample),
             r.efficiency
                 .map_or_else(|| "-".to_string(), |e| format!("{e:.3e}")),
-            r.ms_to_rel_1e3
-                .map_or_else(|| "never".to_string(), |m| format!("{m:.4}")),
+            r.ms_to_rel_1e3.map_or_else(
+                || {
+                    if r.error_basis == ErrorBasis::Exact.name() {
+                        "exact".to_string()
+                    } else {
+                        "never".to_string()
+                    }
+                },
+                |m| format!("{m:.4}"),
+            ),
+            r.error_basis.to_string(),
         ]);
     }
     Ok(format!(

@@ -17,8 +17,8 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use steradian::estimate::estimators::{EstimatorKind, build_sample_estimator};
-use steradian::estimate::runs::compare_one;
 use steradian::estimate::study::work;
+use steradian::progressive::ConvergeJob;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 
@@ -103,7 +103,9 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| {
                     one.install(|| {
                         let w = work(&scene, kind, PointSet::Random, 1).unwrap();
-                        black_box(compare_one(w, 0.75, N, 1).unwrap())
+                        // compare's row for random points: one level of N, one run.
+                        let mut job = ConvergeJob::new(w, 0.75, vec![N], 1).unwrap();
+                        black_box(job.step(u64::MAX).unwrap())
                     })
                 });
             });

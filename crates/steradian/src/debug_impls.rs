@@ -1,7 +1,7 @@
 //! `Debug` for the public types that hold closures or trait objects (a job's work and
 //! the job), printing what they are and how far they got.
 
-use crate::estimate::runs::{ConvergeJob, Work};
+use crate::progressive::{ConvergeJob, Work};
 use std::fmt;
 
 impl fmt::Debug for Work {

@@ -150,14 +150,15 @@
 //!   (`default-features = false`) for wasm32 builds without threads.
 //!
 //! ## Progressive computation (the app's machinery)
-//! The convergence and comparison studies are resumable jobs that do a bounded amount of
-//! work per call, so that the app never blocks a frame: [`estimate::runs`]
-//! ([`ConvergeJob`](estimate::runs::ConvergeJob), [`Work`](estimate::runs::Work)),
-//! [`estimate::study`] (including `study::figures`), [`estimate::trace`]
-//! ([`Tracer`](estimate::trace::Tracer)). [`estimate::gallery`] holds only the numbers
-//! behind the textbook failures (the cases, their order and labels are the app's). A
-//! course's tests rarely need them: [`check::converge_mine`] runs a whole study in one
-//! call.
+//! Start at [`progressive`]: the resumable jobs that do a bounded amount of work per
+//! call, so that the app never blocks a frame — [`progressive::ConvergeJob`] (a
+//! convergence study of a [`progressive::Work`]) and [`progressive::Tracer`] (one run's
+//! samples one at a time). They are apart from the formulas: [`estimate::study`] builds
+//! the jobs for a scene and holds the tables' figures, shared by the CLI and the app
+//! ([`estimate::figures::figures_of`] measures "time to 1e-3" for both);
+//! [`estimate::gallery`] holds only the numbers behind the textbook failures (the cases,
+//! their order and labels are the app's). A course's tests rarely need any of it:
+//! [`check::converge_mine`] runs a whole study in one call.
 //!
 //! ## Same bits natively and in the browser
 //! Every transcendental function goes through [`math::Portable`] (the `libm` crate), so a
@@ -206,6 +207,7 @@ pub mod patch;
 pub mod picture;
 pub mod plane_angle;
 pub mod prelude;
+pub mod progressive;
 pub mod radiometry;
 pub mod sampling;
 pub mod scene;

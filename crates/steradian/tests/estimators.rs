@@ -146,7 +146,7 @@ fn one(scene: &Scene, kind: EstimatorKind, n: u64) -> Row {
     // A single level of n samples and one run.
     let work = study::work(scene, kind, PointSet::Random, 99).unwrap();
     let reference = study::reference(scene).unwrap();
-    let mut job = steradian::estimate::runs::ConvergeJob::new(work, reference, vec![n], 1).unwrap();
+    let mut job = steradian::progressive::ConvergeJob::new(work, reference, vec![n], 1).unwrap();
     job.step(u64::MAX).unwrap()[0]
 }
 

@@ -5,8 +5,9 @@
 
 use std::f64::consts::PI;
 use steradian::estimate::estimators::EstimatorKind;
-use steradian::estimate::runs::{ConvergeJob, Row};
+use steradian::estimate::runs::Row;
 use steradian::estimate::study;
+use steradian::progressive::ConvergeJob;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 

@@ -8,8 +8,9 @@
 
 use steradian::Error;
 use steradian::estimate::estimators::{EstimatorKind, build_sample_estimator};
-use steradian::estimate::runs::{ConvergeJob, Row};
+use steradian::estimate::runs::Row;
 use steradian::estimate::study;
+use steradian::progressive::ConvergeJob;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 

@@ -8,8 +8,9 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 use steradian::Error;
 use steradian::estimate::estimators::{EstimatorKind, build_sample_estimator};
-use steradian::estimate::runs::{ConvergeJob, Row};
+use steradian::estimate::runs::Row;
 use steradian::estimate::study::{self, Spec};
+use steradian::progressive::ConvergeJob;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 
@@ -534,7 +535,7 @@ fn blocker_preset() -> Scene {
 
 #[test]
 fn traces_show_the_shadow_ray_where_the_blocker_is_written_out_here() {
-    use steradian::estimate::trace::Tracer;
+    use steradian::progressive::Tracer;
     // The blocker preset: lamp at z = 1 over [-0.5, 0.5]², occluder at z = 0.5 over
     // x in [0, 1], y in [-1, 1]. The segment from the origin to (x, y, 1) crosses
     // z = 0.5 at (x/2, y/2): hidden exactly when x ≥ 0.

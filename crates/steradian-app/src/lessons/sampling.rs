@@ -140,7 +140,7 @@ impl<S: Clone + PartialEq, R: Samples> SamplingRun<S, R> {
 /// plot's `history`; nothing without a reference or while the error is 0.
 pub fn push_history(
     history: &mut Vec<[f64; 2]>,
-    est: &steradian::estimate::trace::RunningEstimate,
+    est: &steradian::progressive::RunningEstimate,
     exact: Option<f64>,
 ) {
     if let Some(e) = exact {

@@ -4,8 +4,9 @@
 use super::{CheckFailure, ratio_hint};
 use crate::error::{Error, Result};
 use crate::estimate::estimators::{EstimatorKind, build_sample_estimator};
-use crate::estimate::runs::{ConvergeJob, PointSource, SampleEstimator, Work};
+use crate::estimate::runs::{PointSource, SampleEstimator};
 use crate::estimate::study::Convergence;
+use crate::progressive::{ConvergeJob, Work};
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
 

@@ -50,8 +50,9 @@ pub const EXACT_REL: f64 = 1e-12;
 ///
 /// - exact when the last row's RMSE and standard error are both ≤ [`EXACT_REL`]·|E|
 ///   (variance 0, efficiency and ms to 1e-3 not defined: efficiency `f64::MAX`, ms `None`);
-/// - a rule, or random points: as [`study::figures`];
-/// - jittered or Sobol' points: variance per sample v = N·RMSE² at the last row; ms to a
+/// - a rule, random points, or a single run of any point set (one run has no spread):
+///   as [`study::figures`];
+/// - jittered or Sobol' points with at least two runs: variance per sample v = N·RMSE² at the last row; ms to a
 ///   relative error 1e-3: the time of one run, `seconds / runs`, at the first row with
 ///   RMSE ≤ 1e-3·|E|, else N* = N·(1e-3·|E| / RMSE)^(1/k) samples at the last row's time
 ///   per sample, k the fitted slope of log RMSE against log N (`None` when k ≥ −0.05: the
@@ -110,7 +111,7 @@ pub fn figures_of(
         };
         return Some((exact, ErrorBasis::Exact));
     }
-    if !matches!(points, Some(PointSet::Jittered | PointSet::Sobol)) {
+    if !points.is_some_and(|ps| study::spread_over_runs(ps, runs)) {
         return Some((f, ErrorBasis::Iid));
     }
     let target = 1e-3 * scale;
@@ -195,9 +196,20 @@ mod tests {
     #[test]
     fn an_error_that_does_not_fall_never_reaches_1e3() {
         let rows = [row(100, 0.1, 0.1, 1e-6), row(400, 0.1, 0.05, 4e-6)];
-        let (f, _) =
-            figures_of(EstimatorKind::Area, Some(PointSet::Sobol), &rows, 2.0, 1).expect("rows");
+        let (f, b) =
+            figures_of(EstimatorKind::Area, Some(PointSet::Sobol), &rows, 2.0, 2).expect("rows");
+        assert_eq!(b, ErrorBasis::RunSpread);
         assert_eq!(f.ms_to_rel_1e3, None, "a biased QMC study never gets there");
+    }
+
+    #[test]
+    fn one_run_has_no_spread_and_is_measured_as_iid() {
+        let rows = [row(100, 1e-2, 0.1, 8e-6), row(400, 1e-3, 0.05, 3.2e-5)];
+        let (f, b) =
+            figures_of(EstimatorKind::Area, Some(PointSet::Sobol), &rows, 2.0, 1).expect("rows");
+        assert_eq!(b, ErrorBasis::Iid);
+        // s² = N·se² = 400·0.05² = 1 at the last row.
+        assert!((f.variance_per_sample - 1.0).abs() < 1e-12);
     }
 
     #[test]

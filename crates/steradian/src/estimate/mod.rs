@@ -13,4 +13,3 @@ pub mod rows;
 pub mod runs;
 pub mod stats;
 pub mod study;
-pub mod trace;

@@ -114,6 +114,9 @@ pub struct CompareRecord<'a> {
     /// Milliseconds to a relative error of 1e-3, `None` when it is not reached.
     #[serde(rename = "ms_to_rel_1e-3")]
     pub ms_to_rel_1e3: Option<f64>,
+    /// How the variance and the time to 1e-3 were measured ([`ErrorBasis::name`](super::figures::ErrorBasis::name)):
+    /// `iid`, `RMSE over runs`, `rule` or `exact`.
+    pub error_basis: &'static str,
 }
 
 impl<'a> CompareRecord<'a> {
@@ -131,6 +134,7 @@ impl<'a> CompareRecord<'a> {
             ns_per_sample: time(f.ns_per_sample),
             efficiency: measured_efficiency(f).map(&time),
             ms_to_rel_1e3: f.ms_to_rel_1e3.map(time),
+            error_basis: row.basis.name(),
         }
     }
 }
@@ -182,12 +186,20 @@ pub struct FiguresRecord<'a> {
     /// Milliseconds to a relative error of 1e-3, `None` when it is not reached.
     #[serde(rename = "ms_to_rel_1e-3")]
     pub ms_to_rel_1e3: Option<f64>,
+    /// How the figures were measured ([`ErrorBasis::name`](super::figures::ErrorBasis::name)).
+    pub error_basis: &'static str,
 }
 
 impl<'a> FiguresRecord<'a> {
-    /// The record of figures `f` of study (`estimator`, `points`) whose last row is `last`.
+    /// The record of figures `f` of study (`estimator`, `points`) whose last row is `last`,
+    /// measured as `basis` says.
     #[must_use]
-    pub fn new(estimator: &'a str, points: &'a str, last: &Row, f: &CompareRow) -> Self {
+    pub fn new(
+        estimator: &'a str,
+        points: &'a str,
+        last: &Row,
+        (f, basis): (&CompareRow, super::figures::ErrorBasis),
+    ) -> Self {
         Self {
             estimator,
             points,
@@ -199,6 +211,7 @@ impl<'a> FiguresRecord<'a> {
             ns_per_sample: f.ns_per_sample,
             efficiency: measured_efficiency(f),
             ms_to_rel_1e3: f.ms_to_rel_1e3,
+            error_basis: basis.name(),
         }
     }
 }
@@ -351,6 +364,7 @@ mod tests {
             estimator: "area",
             points: "random",
             figures: f,
+            basis: crate::estimate::figures::ErrorBasis::Iid,
         };
         let unmeasured = row(figures(0.0, 10.0));
         let r = CompareRecord::new(&unmeasured, |x| x);
@@ -374,7 +388,7 @@ mod tests {
         assert!(
             csv.starts_with(
                 "estimator,points,mean,rmse,variance_per_sample,ns_per_sample,efficiency,\
-                 ms_to_rel_1e-3\narea,random,1.0,0.0,0.0,10.0,,\n"
+                 ms_to_rel_1e-3,error_basis\narea,random,1.0,0.0,0.0,10.0,,,iid\n"
             ),
             "{csv}"
         );

@@ -1,14 +1,12 @@
-//! Convergence studies and the speed-vs-accuracy comparison, as resumable jobs.
-//!
-//! A [`ConvergeJob`] does a bounded amount of work per [`ConvergeJob::step`] call, so the
-//! same code serves the CLI (one call with an unlimited budget), the desktop app (a
-//! background thread) and the web app (a time slice per frame, no threads). Results do
-//! not depend on how the work was sliced or on the thread count.
+//! Runs of an estimator over a range of sample indices, and the rows and figures of a
+//! study: [`run_range`] (the engine's loop, thread-count independent), [`Row`] (R runs at
+//! one N), [`CompareRow`] (the speed-vs-accuracy figures) and their limits. The
+//! resumable job that strings runs into a study is
+//! [`progressive::ConvergeJob`](crate::progressive::ConvergeJob).
 
-use super::engine::{CHUNK, accumulate_chunks};
-use super::stats::{BlockSums, Welford, log_log_slope};
+use super::engine::accumulate_chunks;
+use super::stats::{BlockSums, Welford};
 use crate::error::{Error, Result};
-use web_time::Instant;
 
 /// Largest sample count a run accepts (per run and level).
 pub const MAX_SAMPLES: u64 = 1 << 32;
@@ -123,22 +121,6 @@ pub struct Row {
     pub seconds: f64,
 }
 
-/// Builds the point source of run r for N samples.
-pub type PointFactory = Box<dyn Fn(u32, u64) -> Result<Box<dyn PointSource>> + Send + Sync>;
-
-/// What a job computes.
-pub enum Work {
-    /// Monte Carlo: an estimator and a factory of point sources per (run, N).
-    MonteCarlo {
-        /// The estimator.
-        estimator: Box<dyn SampleEstimator>,
-        /// Builds the point source of run r for N samples.
-        points: PointFactory,
-    },
-    /// A deterministic rule: the estimate with (about) N nodes, and the node count used.
-    Deterministic(Box<dyn Fn(u64) -> (f64, u64) + Send + Sync>),
-}
-
 /// The sample counts of a study: N doubles from `min` up to `max` (and `max` itself
 /// ends the list when it is not on the doubling sequence).
 #[must_use]
@@ -154,7 +136,7 @@ pub fn levels(min: u64, max: u64) -> Vec<u64> {
 }
 
 /// `runs` in 1..=[`MAX_RUNS`] and `samples` in 1..=[`MAX_SAMPLES`].
-fn check_counts(samples: u64, runs: u32) -> Result<()> {
+pub(crate) fn check_counts(samples: u64, runs: u32) -> Result<()> {
     if runs == 0 || runs > MAX_RUNS {
         return Err(Error::invalid(
             "runs",
@@ -168,212 +150,6 @@ fn check_counts(samples: u64, runs: u32) -> Result<()> {
         ));
     }
     Ok(())
-}
-
-/// A resumable convergence study.
-pub struct ConvergeJob {
-    work: Work,
-    reference: f64,
-    runs: u32,
-    levels: Vec<u64>,
-    level: usize,
-    run: u32,
-    next: u64,
-    acc: Welford,
-    points: Option<Box<dyn PointSource>>,
-    // per-level sums over runs
-    sum_mean: f64,
-    sum_sq_err: f64,
-    sum_se2: f64,
-    nonfinite: u64,
-    zero_pdf: u64,
-    seconds: f64,
-    rows: Vec<Row>,
-    done_samples: u64,
-    total_samples: u64,
-}
-
-impl ConvergeJob {
-    /// A study of `work` against `reference` at sample counts `levels`, with `runs`
-    /// independent runs per level.
-    ///
-    /// # Errors
-    /// `runs: must be in 1..=4096`, `samples: must be in 1..=2^32`.
-    pub fn new(work: Work, reference: f64, levels: Vec<u64>, runs: u32) -> Result<Self> {
-        check_counts(levels.iter().copied().max().unwrap_or(0), runs)?;
-        if levels.contains(&0) {
-            return Err(Error::invalid(
-                "samples",
-                format!("must be in 1..={MAX_SAMPLES}"),
-            ));
-        }
-        let runs_here = if matches!(work, Work::Deterministic(_)) {
-            1
-        } else {
-            runs
-        };
-        let total_samples = levels.iter().sum::<u64>() * u64::from(runs_here);
-        Ok(Self {
-            work,
-            reference,
-            runs: runs_here,
-            levels,
-            level: 0,
-            run: 0,
-            next: 0,
-            acc: Welford::new(),
-            points: None,
-            sum_mean: 0.0,
-            sum_sq_err: 0.0,
-            sum_se2: 0.0,
-            nonfinite: 0,
-            zero_pdf: 0,
-            seconds: 0.0,
-            rows: Vec::new(),
-            done_samples: 0,
-            total_samples,
-        })
-    }
-
-    /// The analytic reference value.
-    #[must_use]
-    pub fn reference(&self) -> f64 {
-        self.reference
-    }
-
-    /// True when every level is done.
-    #[must_use]
-    pub fn is_done(&self) -> bool {
-        self.level >= self.levels.len()
-    }
-
-    /// Fraction of the total work done, in [0, 1].
-    #[must_use]
-    pub fn progress(&self) -> f64 {
-        if self.total_samples == 0 {
-            1.0
-        } else {
-            self.done_samples as f64 / self.total_samples as f64
-        }
-    }
-
-    /// The rows finished so far.
-    #[must_use]
-    pub fn rows(&self) -> &[Row] {
-        &self.rows
-    }
-
-    /// Does up to about `budget` samples of work (at least one chunk) and returns the
-    /// rows completed during this call.
-    ///
-    /// # Errors
-    /// When a point set cannot be built for a run (e.g. too many samples for it).
-    pub fn step(&mut self, budget: u64) -> Result<Vec<Row>> {
-        let mut mark = Instant::now();
-        let mut tick = |seconds: &mut f64| {
-            *seconds += mark.elapsed().as_secs_f64();
-            mark = Instant::now();
-        };
-        let mut finished = Vec::new();
-        let mut left = budget.max(1);
-        while !self.is_done() && left > 0 {
-            let n = self.levels[self.level];
-            match &self.work {
-                Work::Deterministic(rule) => {
-                    let (value, nodes) = rule(n);
-                    let err = value - self.reference;
-                    self.sum_mean = value;
-                    self.sum_sq_err = err * err;
-                    self.done_samples += n;
-                    left = left.saturating_sub(n);
-                    tick(&mut self.seconds);
-                    finished.push(self.finish_level(nodes));
-                }
-                Work::MonteCarlo { estimator, points } => {
-                    if self.points.is_none() {
-                        self.points = Some(points(self.run, n)?);
-                    }
-                    let end = if left >= n - self.next {
-                        n
-                    } else {
-                        // stay chunk-aligned for the next call
-                        (self.next + left.div_ceil(CHUNK) * CHUNK).min(n)
-                    };
-                    if let Some(p) = &self.points {
-                        run_range(
-                            &mut self.acc,
-                            estimator.as_ref(),
-                            p.as_ref(),
-                            self.next,
-                            end,
-                        );
-                    }
-                    left = left.saturating_sub(end - self.next);
-                    self.done_samples += end - self.next;
-                    self.next = end;
-                    if self.next == n {
-                        let w = self.acc;
-                        let err = w.mean() - self.reference;
-                        self.sum_mean += w.mean();
-                        self.sum_sq_err += err * err;
-                        self.sum_se2 += w.std_error() * w.std_error();
-                        self.nonfinite += w.nonfinite();
-                        self.zero_pdf += w.zero_pdf();
-                        self.acc = Welford::new();
-                        self.points = None;
-                        self.next = 0;
-                        self.run += 1;
-                        if self.run == self.runs {
-                            tick(&mut self.seconds);
-                            finished.push(self.finish_level(n));
-                        }
-                    }
-                }
-            }
-        }
-        tick(&mut self.seconds);
-        Ok(finished)
-    }
-
-    fn finish_level(&mut self, samples: u64) -> Row {
-        let r = f64::from(self.runs);
-        let rmse = (self.sum_sq_err / r).sqrt();
-        let row = Row {
-            samples,
-            mean: self.sum_mean / r,
-            std_error: (self.sum_se2 / r).sqrt(),
-            rmse,
-            rel_rmse: if self.reference == 0.0 {
-                rmse
-            } else {
-                rmse / self.reference.abs()
-            },
-            nonfinite: self.nonfinite,
-            zero_pdf: self.zero_pdf,
-            seconds: self.seconds,
-        };
-        self.rows.push(row);
-        self.level += 1;
-        self.run = 0;
-        self.sum_mean = 0.0;
-        self.sum_sq_err = 0.0;
-        self.sum_se2 = 0.0;
-        self.nonfinite = 0;
-        self.zero_pdf = 0;
-        self.seconds = 0.0;
-        row
-    }
-
-    /// The fitted log-log slope of RMSE against N over the finished rows.
-    #[must_use]
-    pub fn slope(&self) -> Option<f64> {
-        let pts: Vec<(f64, f64)> = self
-            .rows
-            .iter()
-            .map(|r| (r.samples as f64, r.rmse))
-            .collect();
-        log_log_slope(&pts)
-    }
 }
 
 /// One row of the speed-vs-accuracy table.
@@ -390,80 +166,15 @@ pub struct CompareRow {
     pub ns_per_sample: f64,
     /// 1 / (variance per sample × seconds per sample): higher is better.
     pub efficiency: f64,
-    /// Estimated milliseconds to reach a relative standard error of 1e-3,
-    /// (s² / (1e-3·E)²) samples × time per sample; for a deterministic rule the measured
-    /// time of the first node count (N = 2·4ᵏ) with relative error ≤ 1e-3. `None` when it
-    /// cannot get there: a biased estimator whose measured bias exceeds 1e-3·E, or a rule
-    /// that does not reach it within [`search_budget`] nodes (the Monte Carlo rows' work).
+    /// Estimated milliseconds to reach a relative error of 1e-3, measured as the study's
+    /// point set allows ([`figures_of`](super::figures::figures_of)): for independent
+    /// points (s² / (1e-3·E)²) samples × time per sample; for a deterministic rule the
+    /// measured time of the first level (N = 2·4ᵏ) with relative error ≤ 1e-3. `None`
+    /// when it cannot get there: a biased estimator whose measured bias exceeds 1e-3·E, a
+    /// rule that does not reach it within the levels run, or an exact estimator.
     pub ms_to_rel_1e3: Option<f64>,
     /// Non-finite samples seen (must be 0).
     pub nonfinite: u64,
-}
-
-/// The most nodes the "time to 1e-3" search of a deterministic rule in [`compare_one`]
-/// evaluates in all: the work of the table's Monte Carlo rows, `samples` × `runs`, so that
-/// the search costs what the request asked for (at most [`MAX_SAMPLES`]).
-#[must_use]
-pub fn search_budget(samples: u64, runs: u32) -> u64 {
-    samples
-        .saturating_mul(u64::from(runs.max(1)))
-        .min(MAX_SAMPLES)
-}
-
-/// Runs `work` for `runs` runs of `samples` samples and measures the speed-vs-accuracy
-/// figures against `reference`. A deterministic rule runs once with `samples` nodes; its
-/// time to 1e-3 tries N = 2·4ᵏ nodes while the nodes tried stay within
-/// [`search_budget`]`(samples, runs)`.
-///
-/// # Errors
-/// As [`ConvergeJob::new`], for deterministic rules too: `samples: must be in 1..=2^32`,
-/// `runs: must be in 1..=4096`.
-pub fn compare_one(work: Work, reference: f64, samples: u64, runs: u32) -> Result<CompareRow> {
-    let scale = if reference == 0.0 {
-        1.0
-    } else {
-        reference.abs()
-    };
-    let target = 1e-3 * scale;
-    if let Work::Deterministic(rule) = &work {
-        check_counts(samples, runs)?;
-        let t0 = Instant::now();
-        let (value, nodes) = rule(samples);
-        let secs = t0.elapsed().as_secs_f64();
-        let err = value - reference;
-        let ns = secs * 1e9 / nodes.max(1) as f64;
-        let var = nodes as f64 * err * err;
-        let mut ms = None;
-        let budget = search_budget(samples, runs);
-        let (mut n, mut spent) = (2_u64, 0_u64);
-        while spent + n <= budget {
-            let t = Instant::now();
-            let (v, _) = rule(n);
-            if (v - reference).abs() <= target {
-                ms = Some(t.elapsed().as_secs_f64() * 1e3);
-                break;
-            }
-            spent += n;
-            n *= 4;
-        }
-        return Ok(CompareRow {
-            mean: value,
-            rmse: err.abs(),
-            variance_per_sample: var,
-            ns_per_sample: ns,
-            efficiency: efficiency(var, ns),
-            ms_to_rel_1e3: ms,
-            nonfinite: 0,
-        });
-    }
-    let mut job = ConvergeJob::new(work, reference, vec![samples], runs)?;
-    job.step(u64::MAX)?;
-    let row = job
-        .rows()
-        .first()
-        .copied()
-        .ok_or_else(|| Error::invalid("samples", "no samples were run"))?;
-    Ok(sampled_figures(&row, runs, reference, target))
 }
 
 /// The comparison figures of a Monte Carlo row of `runs` runs of N = `row.samples`:

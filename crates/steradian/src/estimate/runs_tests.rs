@@ -1,5 +1,6 @@
 //! Unit tests of the run and work plumbing (a part of `estimate::runs`).
 use super::*;
+use crate::progressive::{ConvergeJob, Work};
 
 /// A hash-based point source for tests (SplitMix64 of (seed, index, dim)).
 struct Hashed(u64);
@@ -88,7 +89,10 @@ fn slicing_does_not_change_the_bits_and_rmse_falls_like_root_n() {
 }
 
 #[test]
-fn a_rule_obeys_the_sample_limit_and_searches_within_the_requested_work() {
+fn a_rule_is_timed_along_the_compare_ladder_within_the_requested_nodes() {
+    use crate::estimate::estimators::EstimatorKind;
+    use crate::estimate::figures::{ErrorBasis, figures_of};
+    use crate::estimate::study::compare_levels;
     use std::sync::Arc;
     use std::sync::atomic::{AtomicU64, Ordering};
     let nodes = Arc::new(AtomicU64::new(0));
@@ -100,32 +104,33 @@ fn a_rule_obeys_the_sample_limit_and_searches_within_the_requested_work() {
             (1.0 + 1.0 / n as f64, n)
         }))
     };
-    let f = compare_one(rule(&nodes), 1.0, 64, 2).expect("runs");
+    let kind = EstimatorKind::QuadratureMidpoint;
+    let figures = |samples: u64, runs: u32| {
+        let levels = compare_levels(kind, None, samples);
+        let mut job = ConvergeJob::new(rule(&nodes), 1.0, levels, runs).expect("job");
+        job.step(u64::MAX).expect("runs");
+        figures_of(kind, None, job.rows(), 1.0, runs).expect("rows")
+    };
+    let (f, basis) = figures(64, 2);
+    assert_eq!(basis, ErrorBasis::Rule);
     assert_eq!(
         f.ms_to_rel_1e3, None,
-        "1e-3 needs 1000 nodes; the budget is 128"
+        "1e-3 needs 1000 nodes; at most 64 run"
     );
-    // 64 nodes for the row, then 2 + 8 + 32 for the search (128 would exceed 2 × 64).
-    assert_eq!(nodes.swap(0, Ordering::Relaxed), 64 + 42, "nodes evaluated");
-    let f = compare_one(rule(&nodes), 1.0, 4096, 1).expect("runs");
+    // Levels 2, 8, 32 and the row's 64, each once whatever the runs.
+    assert_eq!(nodes.swap(0, Ordering::Relaxed), 2 + 8 + 32 + 64, "nodes");
+    // The row's error is the rule's at N = 64: s² = N·(1/64)².
+    assert!((f.variance_per_sample - 64.0 / 4096.0).abs() < 1e-15);
+    let (f, _) = figures(4096, 1);
     assert!(
         f.ms_to_rel_1e3.is_some(),
         "2048 nodes reach 1e-3 within 4096"
     );
     assert_eq!(
         nodes.swap(0, Ordering::Relaxed),
-        4096 + 2 + 8 + 32 + 128 + 512 + 2048,
-        "the search stops at the first node count within 1e-3"
+        2 + 8 + 32 + 128 + 512 + 2048 + 4096,
+        "every level of the ladder once"
     );
-    for (samples, runs, field) in [
-        (0, 1, "samples"),
-        (MAX_SAMPLES + 1, 1, "samples"),
-        (8, 0, "runs"),
-    ] {
-        let e = compare_one(rule(&nodes), 1.0, samples, runs).expect_err("refused");
-        assert_eq!(e.field(), field, "{samples} x {runs}: {e}");
-    }
-    assert_eq!(nodes.load(Ordering::Relaxed), 0, "refused before any node");
 }
 
 #[test]

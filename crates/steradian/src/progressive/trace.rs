@@ -1,18 +1,20 @@
 //! Per-sample traces of a Monte Carlo run, for showing the samples as they are taken.
 //!
 //! A [`Tracer`] is one run (seed, run 0, N samples) of an estimator: sample i draws
-//! point i of the same point sets the estimator engine uses ([`super::study::work`]),
+//! point i of the same point sets the estimator engine uses ([`crate::estimate::study::work`]),
 //! and its [`SampleTrace::contribution`] is the very value the engine averages. A
 //! [`RunningEstimate`] accumulates those contributions in the engine's chunk order, so
 //! that after N samples its mean and standard error are bit for bit the engine's
-//! estimate at N ([`super::study::converge_job`] with one run). For `random` and
+//! estimate at N ([`crate::estimate::study::converge_job`] with one run). For `random` and
 //! `sobol` points the first k samples of a run of N are the samples of a run of k; for
 //! `jittered` points the strata depend on N, so a prefix is not a run of its own.
 
-use super::engine::CHUNK;
-use super::estimators::{EstimatorKind, SampleTrace, TraceEstimator, build_trace_estimator};
-use super::stats::{BlockSums, Welford};
 use crate::error::{Error, Result};
+use crate::estimate::engine::CHUNK;
+use crate::estimate::estimators::{
+    EstimatorKind, SampleTrace, TraceEstimator, build_trace_estimator,
+};
+use crate::estimate::stats::{BlockSums, Welford};
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
 
@@ -34,7 +36,7 @@ impl std::fmt::Debug for Tracer {
 
 impl Tracer {
     /// Run `run` of `n` samples of estimator `kind` with point set `points` seeded by
-    /// `seed` (the points of [`super::study::work`] for the same arguments).
+    /// `seed` (the points of [`crate::estimate::study::work`] for the same arguments).
     ///
     /// # Errors
     /// As [`build_trace_estimator`]; a point set that cannot hold `n` points

@@ -6,10 +6,10 @@ use std::f64::consts::TAU;
 
 use steradian::estimate::estimators::EstimatorKind;
 use steradian::estimate::gallery::{f32_disk_errors, fallback_run_error, grazing_irradiance};
-use steradian::estimate::runs::ConvergeJob;
 use steradian::estimate::study::{Spec, converge_job};
 use steradian::math::Portable as _;
 use steradian::patch;
+use steradian::progressive::ConvergeJob;
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 use steradian::solid_angle;

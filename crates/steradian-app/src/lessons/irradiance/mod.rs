@@ -8,7 +8,7 @@ use eframe::egui::{self, Color32};
 use egui_plot::{Line, Plot, PlotPoints};
 use glam::DVec3;
 use steradian::estimate::estimators::SampleTrace;
-use steradian::estimate::trace::{RunningEstimate, Tracer};
+use steradian::progressive::{RunningEstimate, Tracer};
 
 mod settings;
 

@@ -5,8 +5,8 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 use steradian::estimate::estimators::EstimatorKind;
-use steradian::estimate::trace::Tracer;
 use steradian::geometry::{Receiver, Shape};
+use steradian::progressive::Tracer;
 use steradian::radiometry::{Emitter, Sky, SkyModel};
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;

@@ -55,12 +55,12 @@ impl EstimatorRace {
             .studies
             .iter()
             .filter_map(|st| {
-                let ((f, _), last) = (st.figures(reference)?, st.rows.last()?);
+                let ((f, basis), last) = (st.figures(reference)?, st.rows.last()?);
                 Some(rows::FiguresRecord::new(
                     st.spec.estimator.name(),
                     st.points,
                     last,
-                    &f,
+                    (&f, basis),
                 ))
             })
             .collect();
@@ -75,7 +75,7 @@ impl EstimatorRace {
             })
             .collect();
         let header = "estimator,points,samples,mean,std_error,rmse,variance_per_sample,\
-                      ns_per_sample,efficiency,ms_to_rel_1e-3";
+                      ns_per_sample,efficiency,ms_to_rel_1e-3,error_basis";
         s.push_str(&rows::to_csv(&figures, header).unwrap_or_default());
         s.push('\n');
         let header = "estimator,points,samples,mean,std_error,rmse,rel_rmse,nonfinite,zero_pdf,\

@@ -9,8 +9,8 @@ use eframe::egui::{self, Color32, Stroke};
 use egui_plot::{Line, Plot, PlotPoints};
 use glam::DVec3;
 use steradian::estimate::estimators::EstimatorKind;
-use steradian::estimate::trace::{RunningEstimate, Tracer};
 use steradian::geometry::{Rectangle, Shape};
+use steradian::progressive::{RunningEstimate, Tracer};
 use steradian::sampling::area::invert_rectangle;
 
 mod settings;

@@ -10,8 +10,8 @@
 use eframe::egui::{self, Stroke};
 use egui_plot::{HLine, Line, Plot, PlotPoints};
 use glam::DVec3;
-use steradian::estimate::trace::RunningEstimate;
 use steradian::geometry::{Rectangle, Shape};
+use steradian::progressive::RunningEstimate;
 
 mod run;
 mod settings;

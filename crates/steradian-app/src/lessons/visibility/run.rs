@@ -5,8 +5,8 @@
 use eframe::egui::Color32;
 use glam::DVec3;
 use steradian::estimate::prepared::{HitTest, PreparedScene};
-use steradian::estimate::trace::{RunningEstimate, Tracer};
 use steradian::geometry::{Rectangle, Shape};
+use steradian::progressive::{RunningEstimate, Tracer};
 use steradian::sampling::area::invert_rectangle;
 
 use super::settings::{self, Exact, KINDS, Settings};

@@ -2,14 +2,17 @@
 //! The CLI's `converge` / `compare` and the app's charts call exactly these.
 
 use super::estimators::{EstimatorKind, build_quadrature, build_sample_estimator};
-use super::runs::{
-    CompareRow, ConvergeJob, PointSource, Row, Work, compare_one, efficiency, levels,
-    sampled_figures,
-};
+use super::runs::{CompareRow, PointSource, Row, efficiency, levels, sampled_figures};
 use crate::error::{Error, Result};
+use crate::progressive::{ConvergeJob, Work};
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
 use std::sync::atomic::{AtomicBool, Ordering};
+
+mod compare;
+pub use compare::{
+    ComparisonRow, applicable, compare, compare_levels, compare_pairs, compare_study,
+};
 
 /// The point sets, in the order `compare` runs them.
 pub const POINT_SETS: [PointSet; 3] = [PointSet::Random, PointSet::Jittered, PointSet::Sobol];
@@ -359,93 +362,6 @@ pub fn converge(
     })
 }
 
-/// One row of the comparison table.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ComparisonRow {
-    /// The estimator's name.
-    pub estimator: &'static str,
-    /// The point set's name (`grid` for quadrature).
-    pub points: &'static str,
-    /// The measured figures.
-    pub figures: CompareRow,
-}
-
-/// Every (estimator, point set) pair that applies to `scene`, quadrature once with its
-/// grid; estimators that do not apply are left out.
-#[must_use]
-pub fn applicable(scene: &Scene) -> Vec<(EstimatorKind, Option<PointSet>)> {
-    let mut v = Vec::new();
-    for kind in EstimatorKind::ALL {
-        if kind.is_quadrature() {
-            v.push((kind, None));
-        } else if build_sample_estimator(kind, scene).is_ok() {
-            for p in POINT_SETS {
-                v.push((kind, Some(p)));
-            }
-        }
-    }
-    v
-}
-
-/// The speed-vs-accuracy table: every applicable estimator × point set, `runs` runs of
-/// `samples` samples each. `progress(done, total)` is called after each row.
-///
-/// # Errors
-/// Bad `samples`/`runs`; [`Error::Cancelled`] when `cancel` is set.
-pub fn compare(
-    scene: &Scene,
-    samples: u64,
-    runs: u32,
-    seed: u64,
-    progress: &mut dyn FnMut(usize, usize, &ComparisonRow),
-    cancel: Option<&AtomicBool>,
-) -> Result<Vec<ComparisonRow>> {
-    compare_pairs(
-        scene,
-        applicable(scene),
-        samples,
-        runs,
-        seed,
-        progress,
-        cancel,
-    )
-}
-
-/// The speed-vs-accuracy table of the given (estimator, point set) pairs (as listed by
-/// [`applicable`] or [`select`]), in their order; [`compare`] runs every applicable pair.
-///
-/// # Errors
-/// As [`compare`].
-pub fn compare_pairs(
-    scene: &Scene,
-    pairs: Vec<(EstimatorKind, Option<PointSet>)>,
-    samples: u64,
-    runs: u32,
-    seed: u64,
-    progress: &mut dyn FnMut(usize, usize, &ComparisonRow),
-    cancel: Option<&AtomicBool>,
-) -> Result<Vec<ComparisonRow>> {
-    let reference = reference(scene)?;
-    let total = pairs.len();
-    let mut rows = Vec::with_capacity(total);
-    for (i, (kind, points)) in pairs.into_iter().enumerate() {
-        if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-            return Err(Error::Cancelled);
-        }
-        let ps = points.unwrap_or(PointSet::Random);
-        check_points(kind, ps, samples)?;
-        let figures = compare_one(work(scene, kind, ps, seed)?, reference, samples, runs)?;
-        let row = ComparisonRow {
-            estimator: kind.name(),
-            points: points.map_or(GRID, PointSet::name),
-            figures,
-        };
-        progress(i + 1, total, &row);
-        rows.push(row);
-    }
-    Ok(rows)
-}
-
 /// The estimators named in a comma-separated `list` (e.g. `area,solid-angle`), in the
 /// order given, duplicates dropped.
 ///
@@ -574,5 +490,4 @@ pub fn cumulative_seconds(rows: &[Row]) -> Vec<f64> {
 }
 
 #[cfg(test)]
-#[path = "study_tests.rs"]
 mod tests;

@@ -1,9 +1,10 @@
 //! Unit tests of the convergence studies (a part of `estimate::study`).
 use super::*;
+use crate::estimate::figures::figures_of;
 
 fn square() -> Scene {
     Scene::from_toml_str(include_str!(
-        "../../../../assets/scenes/rectangle_light.toml"
+        "../../../../../assets/scenes/rectangle_light.toml"
     ))
     .expect("the preset parses")
 }
@@ -42,6 +43,21 @@ fn sobol_rows_carry_the_spread_over_runs_not_the_iid_error() {
 }
 
 #[test]
+fn compare_refuses_bad_counts_before_any_work() {
+    let scene = square();
+    for (samples, runs, field) in [
+        (0, 1, "samples"),
+        (crate::estimate::runs::MAX_SAMPLES + 1, 1, "samples"),
+        (8, 0, "runs"),
+    ] {
+        for kind in [EstimatorKind::QuadratureMidpoint, EstimatorKind::Area] {
+            let e = compare_study(&scene, kind, None, samples, runs, 1).expect_err("refused");
+            assert_eq!(e.field(), field, "{kind:?} {samples} x {runs}: {e}");
+        }
+    }
+}
+
+#[test]
 fn figures_of_a_convergence_study_equal_compare_at_the_same_n_runs_and_seed() {
     let scene = square();
     let reference = reference(&scene).expect("exact E");
@@ -64,14 +80,12 @@ fn figures_of_a_convergence_study_equal_compare_at_the_same_n_runs_and_seed() {
         };
         let mut job = converge_job(&scene, &spec).expect("a job");
         job.step(u64::MAX).expect("runs");
-        let f = figures(kind, job.rows(), reference, 4).expect("rows");
-        let c = compare_one(
-            work(&scene, kind, points, 7).expect("work"),
-            reference,
-            4096,
-            4,
-        )
-        .expect("compare");
+        let (c, basis) = compare_study(&scene, kind, Some(points), 4096, 4, 7).expect("compare");
+        let (race, race_basis) =
+            figures_of(kind, Some(points), job.rows(), reference, 4).expect("rows");
+        assert_eq!(basis, race_basis, "{kind:?} measured alike");
+        // The figures are the race's, bit for bit (timings aside).
+        let f = race;
         assert_eq!(f.mean.to_bits(), c.mean.to_bits(), "{kind:?} mean");
         assert_eq!(f.rmse.to_bits(), c.rmse.to_bits(), "{kind:?} rmse");
         assert_eq!(
