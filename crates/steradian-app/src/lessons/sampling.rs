@@ -151,6 +151,36 @@ pub fn push_history(
     }
 }
 
+/// The readouts of one method's running estimate under `name`: N, then (once there is a
+/// sample) the estimate E and (from two samples on, one sample has no standard error)
+/// its standard error. Returns whether any sample was taken.
+pub fn estimate_readouts(
+    ui: &mut egui::Ui,
+    name: &str,
+    est: &steradian::progressive::RunningEstimate,
+    lang: crate::i18n::Lang,
+) -> bool {
+    ui.label(egui::RichText::new(format!("{name}: N = {}", est.count())).monospace());
+    if est.count() == 0 {
+        return false;
+    }
+    crate::format::readout(
+        ui,
+        &format!("{name}: {}", lang.tr("оценка E", "estimate E")),
+        &Ok(est.mean()),
+        "W/m²",
+    );
+    if est.count() > 1 {
+        crate::format::readout(
+            ui,
+            &format!("{name}: {}", lang.tr("ст. ошибка", "std. error")),
+            &Ok(est.std_error()),
+            "W/m²",
+        );
+    }
+    true
+}
+
 /// A lesson with a [`SamplingRun`]: taking samples, starting over and the running state
 /// from the run and the lesson's settings (the lesson gives the two; the rest is here).
 pub trait Sampled {

@@ -353,25 +353,8 @@ impl Lesson for RectangleLight {
                 }
                 let est = m.estimate;
                 let name = crate::i18n::method_name(kinds[i], lang);
-                ui.label(egui::RichText::new(format!("{name}: N = {}", est.count())).monospace());
-                if est.count() == 0 {
+                if !sampling::estimate_readouts(ui, name, &est, lang) {
                     continue;
-                }
-                let ok = |v: f64| -> steradian::Result<f64> { Ok(v) };
-                readout(
-                    ui,
-                    &format!("{name}: {}", lang.tr("оценка E", "estimate E")),
-                    &ok(est.mean()),
-                    "W/m²",
-                );
-                // One sample has no standard error.
-                if est.count() > 1 {
-                    readout(
-                        ui,
-                        &format!("{name}: {}", lang.tr("ст. ошибка", "std. error")),
-                        &ok(est.std_error()),
-                        "W/m²",
-                    );
                 }
                 let rel = run
                     .exact
@@ -390,7 +373,7 @@ impl Lesson for RectangleLight {
                     readout(
                         ui,
                         &format!("{name}: {}", lang.tr("доля попаданий", "hit rate")),
-                        &ok(h),
+                        &Ok(h),
                         "",
                     );
                 }

@@ -349,25 +349,7 @@ impl Lesson for Visibility {
                     ui.colored_label(ui.visuals().error_fg_color, e.to_string());
                     continue;
                 }
-                let est = m.estimate;
-                ui.label(egui::RichText::new(format!("{name}: N = {}", est.count())).monospace());
-                if est.count() == 0 {
-                    continue;
-                }
-                readout(
-                    ui,
-                    &format!("{name}: {}", lang.tr("оценка E", "estimate E")),
-                    &Ok(est.mean()),
-                    "W/m²",
-                );
-                if est.count() > 1 {
-                    readout(
-                        ui,
-                        &format!("{name}: {}", lang.tr("ст. ошибка", "std. error")),
-                        &Ok(est.std_error()),
-                        "W/m²",
-                    );
-                }
+                sampling::estimate_readouts(ui, name, &m.estimate, lang);
             }
             if cx.step >= 2 {
                 ui.separator();
