@@ -152,6 +152,7 @@ impl PointSet {
             m,
             key: k,
             sobol_seed: mix(k ^ 0x005b_0b01),
+            sobol_seed_y: mix(mix(k ^ 0x005b_0b01)) as u32,
             dim,
         })
     }
@@ -165,6 +166,8 @@ pub struct Points {
     m: u64,
     key: u64,
     sobol_seed: u64,
+    /// The second coordinate's scrambling seed, `mix(sobol_seed)` (low 32 bits).
+    sobol_seed_y: u32,
     dim: u32,
 }
 
@@ -202,11 +205,16 @@ impl Points {
     }
 
     fn sobol(&self, i: u64) -> [f64; 2] {
-        // i < n ≤ 2³² (checked by the generator).
+        // i < n ≤ 2³² (checked by the generator). With R the bit reversal and S(x, s) =
+        // R(LK(R(x), s)) the nested uniform scramble, the point is
+        //   index = S(i, s₀),  x = S(R(index), s₁),  y = S(D(index), s_y)
+        // (D = sobol_dim1_bits). Since R(R(z)) = z this is, with r = LK(R(i), s₀) = R(index),
+        //   x = R(LK(index, s₁)),  y = R(LK(R(D(R(r))), s_y)),
+        // four reversals instead of seven; R∘D∘R is linear too and has its own tables.
         let s = self.sobol_seed;
-        let index = nested_uniform_scramble(i as u32, s as u32);
-        let x = nested_uniform_scramble(index.reverse_bits(), (s >> 32) as u32);
-        let y = nested_uniform_scramble(sobol_dim1(index), mix(s) as u32);
+        let r = laine_karras((i as u32).reverse_bits(), s as u32);
+        let x = laine_karras(r.reverse_bits(), (s >> 32) as u32).reverse_bits();
+        let y = laine_karras(sobol_dim1_reversed(r), self.sobol_seed_y).reverse_bits();
         [to_unit_32(x), to_unit_32(y)]
     }
 
@@ -280,10 +288,39 @@ impl Points {
     }
 }
 
-/// Sobol's second dimension: the XOR of the generator-matrix columns vₖ for the set bits
-/// of `i`, with v₀ = 2³¹ and vₖ = vₖ₋₁ ⊕ (vₖ₋₁ ≫ 1) (primitive polynomial x + 1; the
+/// R(D(R(z))) with R the bit reversal and D Sobol's second dimension ([`sobol_dim1_bits`]).
+///
+/// D and R are linear over GF(2), so R∘D∘R is the XOR of the images of z's four bytes:
+/// four lookups in [`SOBOL_DIM1_REVERSED_BYTES`] instead of a loop over 32 bits with a
+/// branch each (the same values; the bit loop is the definition and builds the tables).
+fn sobol_dim1_reversed(z: u32) -> u32 {
+    let t = &SOBOL_DIM1_REVERSED_BYTES;
+    t[0][(z & 0xff) as usize]
+        ^ t[1][((z >> 8) & 0xff) as usize]
+        ^ t[2][((z >> 16) & 0xff) as usize]
+        ^ t[3][(z >> 24) as usize]
+}
+
+/// `SOBOL_DIM1_REVERSED_BYTES[k][b]` = R(D(R(b << 8k))), computed at compile time.
+static SOBOL_DIM1_REVERSED_BYTES: [[u32; 256]; 4] = {
+    let mut t = [[0_u32; 256]; 4];
+    let mut k = 0;
+    while k < 4 {
+        let mut b = 0;
+        while b < 256 {
+            let z = (b as u32) << (8 * k);
+            t[k][b] = sobol_dim1_bits(z.reverse_bits()).reverse_bits();
+            b += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+/// Sobol's second dimension D(i): the XOR of the generator-matrix columns vₖ for the set
+/// bits of `i`, with v₀ = 2³¹ and vₖ = vₖ₋₁ ⊕ (vₖ₋₁ ≫ 1) (primitive polynomial x + 1; the
 /// first dimension is the bit reversal of i). Together they form a (0, 2)-sequence.
-fn sobol_dim1(mut i: u32) -> u32 {
+const fn sobol_dim1_bits(mut i: u32) -> u32 {
     let mut v: u32 = 1 << 31;
     let mut x = 0;
     while i != 0 {
@@ -307,7 +344,9 @@ fn laine_karras(mut x: u32, seed: u32) -> u32 {
     x
 }
 
-/// Owen scramble of a 32-bit fixed-point value (Burley 2020, listing 3).
+/// Owen scramble of a 32-bit fixed-point value (Burley 2020, listing 3); the points
+/// apply it in the rearranged form of [`Points::sobol`].
+#[cfg(test)]
 fn nested_uniform_scramble(x: u32, seed: u32) -> u32 {
     laine_karras(x.reverse_bits(), seed).reverse_bits()
 }
@@ -315,4 +354,42 @@ fn nested_uniform_scramble(x: u32, seed: u32) -> u32 {
 /// x / 2³², in [0, 1).
 fn to_unit_32(x: u32) -> f64 {
     f64::from(x) * (1.0 / 4_294_967_296.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_byte_tables_give_the_bit_loop_of_the_second_sobol_dimension() {
+        let table = |i: u32| sobol_dim1_reversed(i.reverse_bits()).reverse_bits();
+        // Every single bit, the ends, and 10⁵ hashed indices.
+        let mut cases: Vec<u32> = (0..32).map(|k| 1_u32 << k).collect();
+        cases.extend([0, 1, 3, u32::MAX, u32::MAX - 1, 0x8000_0001]);
+        cases.extend((0..100_000_u64).map(|k| mix(k) as u32));
+        for i in cases {
+            assert_eq!(table(i), sobol_dim1_bits(i), "i = {i:#x}");
+        }
+        // The first points of the (0, 2)-sequence: 0, 1/2, 3/4, 1/4 in 32-bit fixed point.
+        let first: Vec<u32> = (0..4).map(sobol_dim1_bits).collect();
+        assert_eq!(first, [0, 1 << 31, 3 << 30, 1 << 30]);
+    }
+
+    #[test]
+    fn sobol_points_are_the_nested_scrambles_of_the_definition() {
+        let p = PointSet::Sobol.generator(7, 3, 0, 1 << 20).expect("points");
+        let s = p.sobol_seed;
+        for i in (0..4096_u64).chain((0..4096).map(|k| mix(k) % (1 << 20))) {
+            // Burley 2020: index = S(i), x = S(R(index)), y = S(D(index)).
+            let index = nested_uniform_scramble(i as u32, s as u32);
+            let x = nested_uniform_scramble(index.reverse_bits(), (s >> 32) as u32);
+            let y = nested_uniform_scramble(sobol_dim1_bits(index), mix(s) as u32);
+            let [px, py] = p.point(i);
+            assert_eq!(
+                [px.to_bits(), py.to_bits()],
+                [to_unit_32(x).to_bits(), to_unit_32(y).to_bits()],
+                "i = {i}"
+            );
+        }
+    }
 }
