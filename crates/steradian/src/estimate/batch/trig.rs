@@ -38,20 +38,23 @@ pub fn sin_cos_quarter(x: f64) -> (f64, f64) {
 /// (sin 2πu, cos 2πu) for u in [0, 1] (turns): u is reduced exactly to
 /// f = u − q/4 ∈ [−1/8, 1/8] with q = ⌊4u + ½⌋ (the subtraction is exact by Sterbenz's
 /// lemma), the quarter polynomials are taken at 2πf, and the quadrant q mod 4 rotates
-/// them by selects, not branches.
+/// them by selects, not branches. q is found by truncating 4u + ½ ≥ 0 to an integer
+/// (⌊·⌋ for non-negative values; a conversion the four lanes do together, where `floor`
+/// is a library call per lane on baseline x86-64) and q mod 4 as its two low bits.
 #[must_use]
 #[inline]
-#[allow(clippy::float_cmp)] // m is an exact small integer in [0, 3]
 pub fn sin_cos_turns(u: f64) -> (f64, f64) {
-    let q = (4.0 * u + 0.5).floor();
+    // u ∈ [0, 1], so 4u + ½ ∈ [½, 4½]: the truncation is the floor, and fits an i32.
+    #[allow(clippy::cast_possible_truncation)]
+    let qi = (4.0 * u + 0.5) as i32;
+    let q = f64::from(qi);
     let f = u - 0.25 * q;
     let (s, c) = sin_cos_quarter(TAU * f);
-    // q mod 4 from q ∈ [0, 4]: 0 → (s, c), 1 → (c, −s), 2 → (−s, −c), 3 → (−c, s).
-    let m = q - 4.0 * (0.25 * q).floor();
-    let odd = m == 1.0 || m == 3.0;
-    let (a, b) = if odd { (c, s) } else { (s, c) };
-    let sin_sign = if m >= 2.0 { -1.0 } else { 1.0 };
-    let cos_sign = if m == 1.0 || m == 2.0 { -1.0 } else { 1.0 };
+    // q mod 4: 0 → (s, c), 1 → (c, −s), 2 → (−s, −c), 3 → (−c, s).
+    let m = qi & 3;
+    let (a, b) = if m & 1 == 1 { (c, s) } else { (s, c) };
+    let sin_sign = if m >= 2 { -1.0 } else { 1.0 };
+    let cos_sign = if m == 1 || m == 2 { -1.0 } else { 1.0 };
     (sin_sign * a, cos_sign * b)
 }
 
