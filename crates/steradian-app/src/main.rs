@@ -14,8 +14,12 @@
 //! lesson's run at launch: sampling in the irradiance and rectangle-light lessons, the
 //! selected failure case, or the estimator race (which prints a summary line when done:
 //! `scripts/race_chart.sh` waits for it). Bad arguments exit with status 2 and one line
-//! on stderr naming the option, before any window opens.
+//! on stderr naming the option, before any window opens; so does a `--size` larger than
+//! every monitor (checked on the event loop before eframe creates its window).
 #![forbid(unsafe_code)]
+
+#[cfg(not(target_arch = "wasm32"))]
+mod display;
 
 /// The window sizes `--size` accepts, per side, in pixels.
 #[cfg(not(target_arch = "wasm32"))]
@@ -141,17 +145,11 @@ fn main() -> std::process::ExitCode {
         persistence_path: Some(null_device.into()),
         ..Default::default()
     };
-    match eframe::run_native(
-        steradian_app::APP_NAME,
+    display::run(
         native,
+        size,
         Box::new(|cc| Ok(Box::new(steradian_app::SteradianApp::new(cc, options)))),
-    ) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("steradian-app: {e}");
-            std::process::ExitCode::FAILURE
-        }
-    }
+    )
 }
 
 #[cfg(target_arch = "wasm32")]

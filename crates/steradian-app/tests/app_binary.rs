@@ -176,6 +176,42 @@ impl Drop for Xvfb {
 const LIMIT: Duration = Duration::from_mins(4);
 
 #[test]
+fn a_size_larger_than_the_display_exits_2_before_any_window() {
+    let Some(x) = Xvfb::start("a_size_larger_than_the_display_exits_2_before_any_window") else {
+        return;
+    };
+    let home = Home::new("too-big");
+    // The server's one screen is 1280 × 800 pixels at scale 1.
+    for (size, want) in [
+        (
+            "1281x800",
+            "--size: 1281x800 is larger than any display (the largest is 1280x800 pixels)",
+        ),
+        (
+            "4000x3000",
+            "--size: 4000x3000 is larger than any display (the largest is 1280x800 pixels)",
+        ),
+    ] {
+        let png = home.0.join("never.png");
+        let png_arg = png.to_string_lossy().into_owned();
+        let args = [
+            "--size",
+            size,
+            "--screenshot",
+            &png_arg,
+            "--exit-after-frames",
+            "5",
+        ];
+        let out = run_with_limit(home.command(Some(&x.1), &args), Duration::from_mins(1));
+        let lines = stderr_lines(&out);
+        assert_eq!(out.status.code(), Some(2), "{size}: exit 2 ({lines:?})");
+        assert_eq!(lines, [want], "{size}: one line");
+        assert!(!png.exists(), "{size}: no frame was drawn");
+        assert!(!home.state().exists(), "{size}: nothing saved");
+    }
+}
+
+#[test]
 fn a_scripted_screenshot_exits_by_itself_with_the_status_of_the_write() {
     let Some(x) = Xvfb::start("a_scripted_screenshot_exits_by_itself_with_the_status_of_the_write")
     else {
