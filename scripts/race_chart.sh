@@ -3,11 +3,15 @@
 # on the unit-square light) in the release app in a real X window (Xvfb; software Vulkan
 # via lavapipe), waits until the app prints that the race is done, captures the window
 # and crops it to the speed-vs-accuracy chart.
-# Usage: scripts/race_chart.sh [OUT.png]   (default crates/steradian-app/docs/speed_vs_accuracy.png)
+# Usage: scripts/race_chart.sh [OUT.png] [PRESET]
+#   (default crates/steradian-app/docs/speed_vs_accuracy.png, and the race's own unit-square
+#   scene; PRESET is an assets/scenes name, e.g. blocker, loaded with --preset)
 # Needs: xvfb, mesa-vulkan-drivers, libvulkan1, imagemagick (apt); builds the app in release.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-crates/steradian-app/docs/speed_vs_accuracy.png}
+preset=()
+[ -n "${2:-}" ] && preset=(--preset "$2")
 mkdir -p "$(dirname "$out")"
 
 cargo build --release -p steradian-app --bin steradian-app
@@ -30,7 +34,7 @@ sleep 1
 # Step 3 of the lesson (index 2): the estimate and error charts above, the
 # speed-vs-accuracy chart below at its largest.
 DISPLAY=$display XDG_RUNTIME_DIR=$runtime "$bin" --fresh --lesson estimator_race --step 2 \
-  --run --size 1280x800 >"$log" 2>/dev/null &
+  --run --size 1280x800 "${preset[@]}" >"$log" 2>/dev/null &
 app=$!
 line=
 for _ in $(seq 1 1200); do

@@ -99,6 +99,10 @@ pub struct Options {
     /// Start the open lesson's run on the first frame ([`Lesson::start_run`]: sampling,
     /// the race, the selected gallery case); `--run`, web `?run`.
     pub run: bool,
+    /// Load this preset (a name of [`crate::presets::PRESETS`]) at launch, as the Scene
+    /// menu does: into the open lesson when it takes scenes, else into the first lesson
+    /// that does (`--preset`).
+    pub preset: Option<String>,
 }
 
 /// Frame-time statistics of the UI pass (layout; measured in `ui`).
@@ -230,6 +234,16 @@ impl SteradianApp {
             app.write_state(&mut file);
             file.mark_baseline();
             app.state = Some(file);
+        }
+        // A preset asked for at launch is loaded as from the Scene menu: a change like
+        // any other (after the baseline, so the state file is written only if it is kept).
+        if let Some(name) = app.options.preset.clone() {
+            match crate::presets::PRESETS.iter().find(|(n, _)| *n == name) {
+                Some((n, text)) => app.load_preset(n, text),
+                None => app
+                    .messages
+                    .push(format!("--preset {name}: no such preset")),
+            }
         }
         if !gpu {
             app.messages

@@ -3,8 +3,10 @@
 //! ```text
 //! steradian-app [--lesson ID] [--step N] [--lang ru|en] [--scale X] [--screenshot PATH]
 //!               [--exit-after-frames N] [--fresh] [--frame-stats] [--size WxH] [--run]
-//!               [--presentation]
+//!               [--presentation] [--preset NAME]
 //! ```
+//! `--preset NAME` loads a preset scene (`assets/scenes/NAME.toml`, as the Scene menu
+//! does) into the open lesson, or the first lesson that takes it.
 //! `--presentation` opens in the presentation view (key `P`).
 //! `--screenshot PATH --exit-after-frames N` runs N frames, saves a PNG of the window and
 //! exits: status 0 once the PNG is written, 1 with a one-line reason on stderr when it
@@ -28,7 +30,7 @@ const SIZE_RANGE: std::ops::RangeInclusive<u32> = 64..=16384;
 #[cfg(not(target_arch = "wasm32"))]
 const USAGE: &str = "usage: steradian-app [--lesson ID] [--step N] [--lang ru|en] [--scale X] \
                      [--screenshot PATH] [--exit-after-frames N] [--fresh] [--frame-stats] \
-                     [--size WxH] [--run] [--presentation]";
+                     [--size WxH] [--run] [--presentation] [--preset NAME]";
 
 /// `--size WxH`: whole pixels, each side within [`SIZE_RANGE`].
 #[cfg(not(target_arch = "wasm32"))]
@@ -67,6 +69,22 @@ fn parse_scale(v: &str) -> Result<f32, String> {
 }
 
 /// `--lang ru|en`.
+#[cfg(not(target_arch = "wasm32"))]
+fn parse_preset(v: &str) -> Result<String, String> {
+    let names: Vec<&str> = steradian_app::presets::PRESETS
+        .iter()
+        .map(|(n, _)| *n)
+        .collect();
+    if names.contains(&v) {
+        Ok(v.to_owned())
+    } else {
+        Err(format!(
+            "--preset: unknown preset {v:?} (expected one of {})",
+            names.join(", ")
+        ))
+    }
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 fn parse_lang(v: &str) -> Result<steradian_app::i18n::Lang, String> {
     use steradian_app::i18n::Lang;
@@ -108,6 +126,7 @@ fn parse_args() -> Result<(steradian_app::Options, [f32; 2]), String> {
             "--frame-stats" => o.frame_stats = true,
             "--run" => o.run = true,
             "--presentation" => o.presentation = true,
+            "--preset" => o.preset = Some(parse_preset(&value("--preset")?)?),
             "--help" | "-h" => return Err(USAGE.into()),
             other => return Err(format!("{other}: unknown argument (try --help)")),
         }

@@ -100,6 +100,10 @@ fn bad_sizes_lang_and_scale_exit_2_with_one_line_before_any_window() {
         (&["--size", "1280"], "--size: expected WIDTHxHEIGHT"),
         (&["--lang", "klingon"], "--lang: expected ru or en"),
         (
+            &["--preset", "nope"],
+            "--preset: unknown preset \"nope\" (expected one of blocker",
+        ),
+        (
             &["--scale", "0"],
             "--scale: expected a number from 0.5 to 4",
         ),

@@ -209,6 +209,36 @@ fn a_preset_from_the_menu_feeds_the_race() {
 }
 
 #[test]
+fn preset_option_loads_the_scene_at_launch() {
+    let Some(mut h) = gpu::app_unrun(
+        "race_preset_option",
+        steradian_app::app::Options {
+            lesson: Some("estimator_race".to_owned()),
+            preset: Some("blocker".to_owned()),
+            fresh: true,
+            ..steradian_app::app::Options::default()
+        },
+    ) else {
+        return;
+    };
+    h.run();
+    let text = steradian_app::presets::PRESETS
+        .iter()
+        .find(|(n, _)| *n == "blocker")
+        .unwrap()
+        .1;
+    let scene = steradian::scene::Scene::from_toml_str(text).unwrap();
+    let r = race(&mut h);
+    assert_eq!(r.config.preset, "blocker", "the race names the preset");
+    // The exact E of the lamp behind the blocker (the core's evaluation), not the
+    // default scene's.
+    assert_eq!(
+        r.reference.clone().unwrap().to_bits(),
+        study::reference(&scene).unwrap().to_bits()
+    );
+}
+
+#[test]
 fn run_option_starts_the_race_at_launch() {
     let Some(mut h) = gpu::app_launch("race_run_option", "estimator_race", true) else {
         return;
