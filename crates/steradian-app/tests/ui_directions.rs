@@ -608,6 +608,20 @@ fn a_preset_from_the_menu_feeds_the_rectangle_light_lesson() {
         "half the unit square: {e}"
     );
     assert_label(&h, &readout_text("точное E", &ok(e), "Вт/м²"));
+    // The direction panels outline the lamp and the blocker: the preset's shapes' own
+    // vertices, lamp first.
+    let scene = rectangle(&mut h).settings.scene().expect("scene");
+    let lamp = scene.emitters()[0]
+        .shape()
+        .polygon_vertices()
+        .expect("a rectangle");
+    let blocker = scene.occluders()[0]
+        .polygon_vertices()
+        .expect("a rectangle");
+    let outlines = rectangle(&mut h).outlines().to_vec();
+    assert_eq!(outlines.len(), 2, "one lamp, one blocker");
+    assert!(outlines[0].lamp && outlines[0].points == lamp);
+    assert!(!outlines[1].lamp && outlines[1].points == blocker);
     rectangle(&mut h).take(4096);
     h.run();
     let area = rectangle(&mut h)

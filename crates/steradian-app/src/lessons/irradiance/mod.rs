@@ -30,6 +30,9 @@ pub struct Run {
     dirs: Vec<(DVec3, Color32)>,
     /// The last sample taken.
     last: Option<SampleTrace>,
+    /// The lamps and blockers the sphere view does not draw itself (a menu scene's
+    /// lamps after the first, and its blockers).
+    others: Vec<hemisphere::Outline>,
     /// (N, estimate) after each sample.
     history: Vec<[f64; 2]>,
 }
@@ -70,6 +73,13 @@ impl Run {
             estimate: RunningEstimate::new(),
             dirs: Vec::new(),
             last: None,
+            others: match (&settings.scene_toml, settings.scene()) {
+                (Some(_), Ok(scene)) => hemisphere::scene_outlines(&scene)
+                    .into_iter()
+                    .filter(|o| !(o.lamp && o.index == 0))
+                    .collect(),
+                _ => Vec::new(),
+            },
             history: Vec::new(),
         })
     }
@@ -190,6 +200,9 @@ impl Lesson for Irradiance {
             egui::Stroke::new(2.5 * cx.line, Color32::LIGHT_GREEN),
         );
         proj.text(&painter, 1.4 * n, "n", Color32::LIGHT_GREEN);
+        if let Some(r) = run {
+            hemisphere::outlines_3d(&proj, &painter, &r.others, 1.5 * cx.line);
+        }
         proj.text(&painter, DVec3::ZERO, "p", text);
         if cx.step >= 1
             && let Some(last) = run.and_then(|r| r.last.as_ref())

@@ -46,6 +46,10 @@ struct Method {
 pub struct Run {
     exact: steradian::Result<f64>,
     rect: Option<Rectangle>,
+    /// Every lamp and blocker of the scene, for the direction panels.
+    outlines: Vec<hemisphere::Outline>,
+    /// The receiver's point and normal.
+    receiver: (DVec3, DVec3),
     methods: Vec<Method>,
 }
 
@@ -79,8 +83,16 @@ fn panel_name(i: usize, kind: EstimatorKind, lang: Lang) -> String {
 impl Run {
     /// The runs of `s` (no samples taken), with the core's exact E.
     fn new(s: &Settings) -> Self {
+        let scene = s.scene().ok();
         Self {
             exact: s.scene().and_then(|sc| sc.evaluate().map(|e| e.irradiance)),
+            outlines: scene
+                .as_ref()
+                .map(hemisphere::scene_outlines)
+                .unwrap_or_default(),
+            receiver: scene.as_ref().map_or((DVec3::ZERO, DVec3::Z), |sc| {
+                (sc.receiver().point(), sc.receiver().normal())
+            }),
             rect: if s.scene_toml.is_some() {
                 // A menu scene: the area panel shows its first rectangle lamp.
                 s.scene().ok().and_then(|sc| {
@@ -150,6 +162,12 @@ impl Samples for Run {
 super::sampling::impl_sampled!(RectangleLight, Run);
 
 impl RectangleLight {
+    /// The lamps and blockers the direction panels outline (none before the run exists).
+    #[must_use]
+    pub fn outlines(&self) -> &[hemisphere::Outline] {
+        self.run.run().map_or(&[], |r| r.outlines.as_slice())
+    }
+
     /// The running estimate of panel `i` (0..4), if its estimator applies.
     #[must_use]
     pub fn estimate(&self, i: usize) -> Option<RunningEstimate> {
@@ -175,15 +193,11 @@ impl RectangleLight {
             let s = 0.9 * side / a.max(b) as f32;
             let (w, h) = (s * a as f32, s * b as f32);
             let area = egui::Rect::from_center_size(rect.center(), egui::vec2(w, h));
-            painter.rect_filled(
-                area,
-                2.0,
-                Color32::from_rgb(250, 230, 120).gamma_multiply(0.15),
-            );
+            painter.rect_filled(area, 2.0, hemisphere::LAMP.gamma_multiply(0.15));
             painter.rect_stroke(
                 area,
                 2.0,
-                Stroke::new(1.5 * line, Color32::from_rgb(250, 230, 120)),
+                Stroke::new(1.5 * line, hemisphere::LAMP),
                 egui::StrokeKind::Middle,
             );
             for mark in &m.marks {
@@ -195,18 +209,12 @@ impl RectangleLight {
             let _ = lang;
             return;
         }
-        let disc = Disc::new(rect, DVec3::Z);
+        let (p, normal) = run.receiver;
+        let disc = Disc::new(rect, normal);
         disc.background(&painter, fg);
-        if let Some(r) = &run.rect {
-            let c = r.corner();
-            let [e1, e2] = r.edges();
-            disc.outline(
-                &painter,
-                DVec3::ZERO,
-                &[c, c + e1, c + e1 + e2, c + e2],
-                Stroke::new(1.5 * line, Color32::from_rgb(250, 230, 120)),
-            );
-        }
+        // Every lamp and blocker of the scene (the sliders' one rectangle, or a menu
+        // scene's lamps and blockers).
+        disc.outlines(&painter, p, &run.outlines, 1.5 * line);
         for mark in &m.marks {
             if let SampleMark::Dir(d, c) = mark
                 && let Some(q) = disc.to_screen(*d)
