@@ -33,7 +33,7 @@ sleep 1
 
 # Step 3 of the lesson (index 2): the estimate and error charts above, the
 # speed-vs-accuracy chart below at its largest.
-DISPLAY=$display XDG_RUNTIME_DIR=$runtime "$bin" --fresh --lesson estimator_race --step 2 \
+DISPLAY=$display XDG_RUNTIME_DIR=$runtime "$bin" --fresh --lang en --lesson estimator_race --step 2 \
   --run --size 1280x800 "${preset[@]}" >"$log" 2>/dev/null &
 app=$!
 line=
@@ -53,7 +53,12 @@ sleep 2
 full=$(mktemp --suffix=.png)
 /usr/bin/import -display "$display" -window root "$full"
 geometry=$(sed -n 's/.*speed chart \([0-9]*x[0-9]*+[0-9]*+[0-9]*\) px.*/\1/p' <<<"$line")
-if [ -n "$geometry" ]; then
+legend=$(sed -n 's/.*legend \([0-9]*x[0-9]*+[0-9]*+[0-9]*\) px.*/\1/p' <<<"$line")
+if [ -n "$geometry" ] && [ -n "$legend" ]; then
+  # The legend (drawn above the charts, never over them) stacked on the speed chart.
+  /usr/bin/convert \( "$full" -crop "$legend" +repage \) \( "$full" -crop "$geometry" +repage \) \
+    -background black -append "$out"
+elif [ -n "$geometry" ]; then
   /usr/bin/convert "$full" -crop "$geometry" +repage "$out"
 else
   cp "$full" "$out"

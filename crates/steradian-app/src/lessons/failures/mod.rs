@@ -229,6 +229,20 @@ impl Failures {
                 (s, colour)
             })
             .collect();
+        if log_y {
+            // Whole decades around the curves, so that a flat curve (case (g)'s constant
+            // bias) reads as flat against labelled 10ⁿ ticks instead of being zoomed into
+            // a zig-zag between two unlabelled values.
+            let ys = shown.iter().flat_map(|(s, _)| {
+                s.points
+                    .iter()
+                    .filter(|q| (!log_x || q[0] > 0.0) && q[1] > 0.0)
+                    .map(|q| q[1].log10())
+            });
+            if let Some((lo, hi)) = log_decades(ys) {
+                plot = plot.include_y(lo).include_y(hi);
+            }
+        }
         let keys: Vec<Key> = shown
             .iter()
             .map(|(s, c)| Key::new(s.id.label(cx.lang), *c, Mark::Line))
@@ -356,7 +370,16 @@ impl Lesson for Failures {
         ui.separator();
         match &self.job {
             Some(Ok(job)) => {
-                readout(ui, lang.tr("готово", "done"), &Ok(job.progress()), "");
+                // How far the computation is, in words (the view shows the bar).
+                ui.label(if job.is_done() {
+                    lang.tr("кривые рассчитаны", "curves computed").to_owned()
+                } else {
+                    format!(
+                        "{}: {:.0} %",
+                        lang.tr("расчёт кривых", "computing the curves"),
+                        100.0 * job.progress()
+                    )
+                });
                 if job.reference() != 0.0 {
                     readout(
                         ui,
@@ -415,4 +438,18 @@ impl Lesson for Failures {
     fn has_run(&self) -> bool {
         self.job.is_some()
     }
+}
+/// The whole decades [⌊lo⌋, ⌈hi⌉] around the log₁₀ values `ys` (at least one decade
+/// wide), or `None` without finite values.
+pub(crate) fn log_decades(ys: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = ys
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+            (a.min(y), b.max(y))
+        });
+    if !lo.is_finite() {
+        return None;
+    }
+    let (a, b) = (lo.floor(), hi.ceil());
+    Some((a, if b > a { b } else { a + 1.0 }))
 }

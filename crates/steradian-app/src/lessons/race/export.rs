@@ -19,16 +19,20 @@ impl EstimatorRace {
     pub fn summary(&self) -> String {
         let v = sorted(&self.frame_secs);
         let pick = |q: f64| percentile(&v, q).map_or(0.0, |x| x * 1e3);
-        let chart = self.speed_rect.map_or_else(String::new, |r| {
-            let r = r * self.pixels_per_point;
-            format!(
-                "; speed chart {:.0}x{:.0}+{:.0}+{:.0} px",
-                r.width(),
-                r.height(),
-                r.min.x,
-                r.min.y
-            )
-        });
+        let geometry = |name: &str, r: Option<egui::Rect>| {
+            r.map_or_else(String::new, |r| {
+                let r = r * self.pixels_per_point;
+                format!(
+                    "; {name} {:.0}x{:.0}+{:.0}+{:.0} px",
+                    r.width(),
+                    r.height(),
+                    r.min.x,
+                    r.min.y
+                )
+            })
+        };
+        let chart =
+            geometry("speed chart", self.speed_rect) + &geometry("legend", self.legend_rect);
         format!(
             "estimator race: done: {} studies, N up to {}, {} runs, wall {:.3} s; {} frames, \
              frame interval median {:.2} ms p95 {:.2} ms max {:.2} ms{chart}",

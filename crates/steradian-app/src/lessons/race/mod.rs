@@ -173,6 +173,7 @@ pub struct EstimatorRace {
     csv: Option<String>,
     chart_rect: Option<egui::Rect>,
     speed_rect: Option<egui::Rect>,
+    legend_rect: Option<egui::Rect>,
     message: Arc<Mutex<Option<String>>>,
     frame_secs: Vec<f64>,
     last_frame: Option<web_time::Instant>,
@@ -201,6 +202,7 @@ impl Default for EstimatorRace {
             csv: None,
             chart_rect: None,
             speed_rect: None,
+            legend_rect: None,
             message: Arc::new(Mutex::new(None)),
             frame_secs: Vec::new(),
             last_frame: None,
@@ -433,6 +435,7 @@ impl Lesson for EstimatorRace {
         let gap = ui.spacing().item_spacing;
         // One legend for the three charts, above them (never over a curve).
         let legend = self.legend(ui, lang);
+        self.legend_rect = Some(legend);
         // At a large UI scale the central panel can be narrower than the gaps.
         let full = ui
             .available_size()
