@@ -3,7 +3,9 @@
 //! its plot (legends are drawn outside the plot area), the control that starts a run is
 //! on screen, and in the presentation view the lesson list is gone and the figure has most
 //! of the width. Snapshots: every lesson in the presentation view at 2.0 in Russian, and
-//! in the normal view at 1.6 on 1280×720 in English.
+//! in the normal view at 1.6 on 1280×720 in English. A second test draws the lessons
+//! whose legends are largest with their curves present: the estimator race after a run
+//! (12 studies and the guides) and the gallery's case (g) while it computes and when done.
 
 mod common;
 use common as gpu;
@@ -12,6 +14,7 @@ use eframe::egui;
 use egui_kittest::kittest::Queryable as _;
 use steradian_app::Options;
 use steradian_app::i18n::Lang;
+use steradian_app::lessons::failures::Case;
 use steradian_app::lessons::{self, common::legend_log};
 
 /// (width px, height px, UI scale) of the two halls.
@@ -125,4 +128,112 @@ fn every_lesson_at_hall_scale_keeps_legends_off_plots_and_its_run_control_on_scr
         problems.join("\n")
     );
     assert!(snapshots.is_empty(), "snapshot differences: {snapshots:#?}");
+}
+
+/// Legends of the frame just drawn that overlap their plot or leave the screen (and, when
+/// `drawn`, the lack of any legend).
+fn legend_problems(ctx: &egui::Context, at: &str, drawn: bool) -> Vec<String> {
+    let screen = ctx.content_rect();
+    let mut problems = Vec::new();
+    let logged = legend_log(ctx);
+    if drawn && logged.is_empty() {
+        problems.push(format!("{at}: no legend drawn"));
+    }
+    for p in logged {
+        if p.legend.shrink(0.5).intersects(p.plot.shrink(0.5)) {
+            problems.push(format!(
+                "{at}: legend {:?} over plot {:?}",
+                p.legend, p.plot
+            ));
+        }
+        if !screen.expand(1.0).contains_rect(p.legend) {
+            problems.push(format!("{at}: legend {:?} off screen", p.legend));
+        }
+    }
+    problems
+}
+
+#[test]
+fn legends_stay_off_the_curves_of_a_finished_race_and_a_running_gallery_case() {
+    let mut problems = Vec::new();
+    for (w, h, scale) in HALLS {
+        for lang in [Lang::Ru, Lang::En] {
+            for presentation in [false, true] {
+                let at = |what: &str| format!("{what} {w}×{h} ×{scale} {lang:?} p={presentation}");
+                let options = |lesson: &str| Options {
+                    lesson: Some(lesson.to_owned()),
+                    step: Some(usize::MAX),
+                    fresh: true,
+                    lang: Some(lang),
+                    scale: Some(scale),
+                    presentation,
+                    ..Options::default()
+                };
+                // The race, run to the end on a small budget: 12 studies in the legend.
+                let Some(mut hh) =
+                    gpu::app_sized("hall_race", options("estimator_race"), egui::vec2(w, h))
+                else {
+                    return;
+                };
+                hh.run();
+                let ctx = hh.ctx.clone();
+                {
+                    let r = hh
+                        .state_mut()
+                        .lesson_as::<lessons::EstimatorRace>()
+                        .expect("the race");
+                    r.config.samples = 1 << 10;
+                    r.config.runs = 2;
+                    r.start(&ctx);
+                }
+                let mut frames = 0;
+                while hh
+                    .state_mut()
+                    .lesson_as::<lessons::EstimatorRace>()
+                    .expect("the race")
+                    .is_running()
+                {
+                    hh.step();
+                    frames += 1;
+                    assert!(frames < 20_000, "the race ends");
+                }
+                hh.step();
+                hh.step();
+                problems.extend(legend_problems(&hh.ctx, &at("race, finished"), true));
+                // Case (g): its legend while the curves come in, and when they are done.
+                let Some(mut hh) =
+                    gpu::app_sized("hall_gallery", options("failures"), egui::vec2(w, h))
+                else {
+                    return;
+                };
+                hh.run();
+                hh.state_mut()
+                    .lesson_as::<lessons::Failures>()
+                    .expect("the gallery")
+                    .select(Case::SmallRectangleFallback);
+                hh.step();
+                hh.step();
+                problems.extend(legend_problems(&hh.ctx, &at("case (g), running"), false));
+                let mut frames = 0;
+                while !hh
+                    .state_mut()
+                    .lesson_as::<lessons::Failures>()
+                    .expect("the gallery")
+                    .is_done()
+                {
+                    hh.step();
+                    frames += 1;
+                    assert!(frames < 4000, "case (g) ends");
+                }
+                hh.step();
+                problems.extend(legend_problems(&hh.ctx, &at("case (g), done"), true));
+            }
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} layout problems:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
 }
