@@ -132,6 +132,15 @@ fn projected_solid_angle_is_exact_where_the_lamp_is_fully_seen() {
     let scene = settings.scene().expect("scene");
     let floor = settings.floor(&scene).expect("floor");
     let images = picture(&mut h).images().expect("images").clone();
+    // The milestones: the exact image first, then 16 samples per pixel of every
+    // estimator (all four apply to the blocker scene).
+    let (exact_at, spp16_at) = picture(&mut h).milestones();
+    let (exact_at, spp16_at) = (exact_at.expect("exact image"), spp16_at.expect("16 spp"));
+    assert!(
+        exact_at > 0.0 && exact_at <= spp16_at,
+        "{exact_at} then {spp16_at}"
+    );
+    assert!(images.estimated.iter().all(|e| e.spp >= 16));
     let psa = 3;
     let blocker = match scene.occluders() {
         [Shape::Rectangle(r)] => *r,

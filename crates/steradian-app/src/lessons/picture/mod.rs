@@ -39,6 +39,10 @@ struct Work {
     key: (String, u64, usize, u32, u64),
     job: Result<Job, String>,
     images: Option<Images>,
+    /// Seconds from the start to the exact image, and to 16 samples per pixel for every
+    /// estimator that applies ([`Picture::milestones`]).
+    exact_at: Option<f64>,
+    spp16_at: Option<f64>,
 }
 
 /// The picture lesson.
@@ -52,6 +56,9 @@ pub struct Picture {
     textures: [Cached; 7],
     hover: Option<(usize, usize)>,
     message: Option<String>,
+    /// Print one line with the milestones when both are reached (a `--run` launch, as
+    /// the race prints its summary).
+    announce: bool,
 }
 
 impl Default for Picture {
@@ -63,6 +70,7 @@ impl Default for Picture {
             textures: Default::default(),
             hover: None,
             message: None,
+            announce: false,
         }
     }
 }
@@ -112,7 +120,13 @@ impl Picture {
             .as_ref()
             .ok()
             .map(|j| Images::new(j.spec().width, j.spec().height, &j.spec().kinds));
-        self.work = Some(Work { key, job, images });
+        self.work = Some(Work {
+            key,
+            job,
+            images,
+            exact_at: None,
+            spp16_at: None,
+        });
         ctx.request_repaint();
     }
 
@@ -121,6 +135,8 @@ impl Picture {
         let Some(Work {
             job: Ok(job),
             images: Some(images),
+            exact_at,
+            spp16_at,
             ..
         }) = &mut self.work
         else {
@@ -129,7 +145,40 @@ impl Picture {
         for d in job.poll() {
             images.push(d);
         }
+        let now = job.elapsed().as_secs_f64();
+        if exact_at.is_none() && images.exact_done() {
+            *exact_at = Some(now);
+        }
+        let applies = images.estimated.iter().filter(|e| e.error.is_none());
+        if spp16_at.is_none()
+            && images.estimated.iter().any(|e| e.error.is_none())
+            && applies.clone().all(|e| e.spp >= 16)
+        {
+            *spp16_at = Some(now);
+        }
+        if self.announce
+            && let (Some(e), Some(m)) = (*exact_at, *spp16_at)
+        {
+            self.announce = false;
+            #[cfg(not(target_arch = "wasm32"))]
+            eprintln!(
+                "picture: {}x{}: exact image {e:.3} s, 16 samples per pixel for {} \
+                 estimators {m:.3} s",
+                images.width,
+                images.height,
+                applies.count()
+            );
+        }
         !job.is_done()
+    }
+
+    /// Seconds from the start of the current work to its exact image and to 16 samples per
+    /// pixel for every estimator that applies (`None` until reached).
+    #[must_use]
+    pub fn milestones(&self) -> (Option<f64>, Option<f64>) {
+        self.work
+            .as_ref()
+            .map_or((None, None), |w| (w.exact_at, w.spp16_at))
     }
 
     /// Runs the work of the current settings to its end (tests, scripted runs).
@@ -473,6 +522,7 @@ impl Lesson for Picture {
     }
     fn start_run(&mut self, ctx: &egui::Context) -> bool {
         self.restart(ctx);
+        self.announce = true;
         true
     }
     fn has_run(&self) -> bool {
