@@ -110,8 +110,8 @@ pub fn compare_pairs(
 ///   to 1e-3 comes from the RMSE over the runs along these levels, [`figures_of`]);
 /// * random points: N only (independent samples: the variance of one level is enough).
 ///
-/// Every level is at most N, so a row costs less than 4/3·N (quadrature), 2·N (Sobol')
-/// or 4/3·N + N (jittered) samples per run.
+/// Every level is at most N, so a row costs at most about 4/3·N nodes (quadrature) or
+/// 4/3·N + N samples per run (jittered and Sobol': the powers of 4 below N, then N).
 ///
 /// ```
 /// use steradian::estimate::{estimators::EstimatorKind, study::compare_levels};
