@@ -2,7 +2,8 @@
 // browser) driven by playwright-core, SwiftShader for WebGL2. Serves web/ on
 // 127.0.0.1, opens a lesson by its hash link, asserts that the canvas drew real
 // (non-blank) pixels, follows a hash link to another lesson and asserts the view
-// changed. Screenshots are kept under target/web-test/. A second test runs convergence
+// changed, and that Ctrl+= scales the app's UI rather than the page. Screenshots are
+// kept under target/web-test/. A second test runs convergence
 // studies inside the page's wasm module and compares every number, bit for bit, with the
 // native CLI (`steradian converge --json --no-timing`) for the same inputs and seed. A
 // third starts the estimator race (`?run`) and checks that the page keeps drawing frames
@@ -180,6 +181,29 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     for (let i = 0; i < second.pixels.length; i++) if (second.pixels[i] !== third.pixels[i]) moved++;
     assert.ok(moved > second.pixels.length * 0.01,
       `#visibility did not change the view: ${moved} of ${second.pixels.length} bytes differ`);
+
+    // Ctrl+= scales the app's UI (egui's zoom), not the page: the view changes while the
+    // page's devicePixelRatio (which the browser's own zoom would change) stays.
+    const dpr = await page.evaluate(() => window.devicePixelRatio);
+    await page.mouse.click(640, 795); // the status line: focuses the canvas, clicks nothing
+    await page.waitForTimeout(500);
+    const before = await canvasStats(page);
+    for (let i = 0; i < 3; i++) await page.keyboard.press("Control+Equal");
+    let zoomed;
+    for (let i = 0; i < 40; i++) {
+      await page.waitForTimeout(250);
+      zoomed = await canvasStats(page);
+      let diff = 0;
+      for (let k = 0; k < before.pixels.length; k += 97) if (before.pixels[k] !== zoomed.pixels[k]) diff++;
+      if (diff > before.pixels.length / 97 * 0.01) break;
+    }
+    await page.screenshot({ path: path.join(out, "web-zoomed.png") });
+    let scaled = 0;
+    for (let i = 0; i < before.pixels.length; i++) if (before.pixels[i] !== zoomed.pixels[i]) scaled++;
+    assert.ok(scaled > before.pixels.length * 0.01,
+      `Ctrl+= did not change the view: ${scaled} of ${before.pixels.length} bytes differ`);
+    assert.equal(await page.evaluate(() => window.devicePixelRatio), dpr,
+      "the page itself was not zoomed");
     assert.ok(!logs.some((l) => l.startsWith("pageerror")), `no page errors\n${logs.join("\n")}`);
   } finally {
     await browser.close();

@@ -167,6 +167,11 @@ impl SteradianApp {
     /// Creates the app; installs the sphere view's GPU resources when wgpu is available.
     #[must_use]
     pub fn new(cc: &eframe::CreationContext<'_>, options: Options) -> Self {
+        // eframe's web runner leaves Ctrl+= / Ctrl+− / Ctrl+0 to the browser's page zoom;
+        // the app takes them, as on the desktop, so that they change its own UI scale (the
+        // page keeps the browser from zooming too: `web/index.html`).
+        #[cfg(target_arch = "wasm32")]
+        cc.egui_ctx.options_mut(|o| o.zoom_with_keyboard = true);
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             crate::sphere::install(rs);
             true

@@ -160,14 +160,18 @@ impl Picture {
             && let (Some(e), Some(m)) = (*exact_at, *spp16_at)
         {
             self.announce = false;
-            #[cfg(not(target_arch = "wasm32"))]
-            eprintln!(
+            let line = format!(
                 "picture: {}x{}: exact image {e:.3} s, 16 samples per pixel for {} \
                  estimators {m:.3} s",
                 images.width,
                 images.height,
                 applies.count()
             );
+            // On the desktop's stderr (the web page has no such line).
+            #[cfg(not(target_arch = "wasm32"))]
+            eprintln!("{line}");
+            #[cfg(target_arch = "wasm32")]
+            drop(line);
         }
         !job.is_done()
     }

@@ -19,7 +19,7 @@ impl EstimatorRace {
     pub fn summary(&self) -> String {
         let v = sorted(&self.frame_secs);
         let pick = |q: f64| percentile(&v, q).map_or(0.0, |x| x * 1e3);
-        let geometry = |name: &str, r: Option<egui::Rect>| {
+        let geometry = |name: &str, r: Option<eframe::egui::Rect>| {
             r.map_or_else(String::new, |r| {
                 let r = r * self.pixels_per_point;
                 format!(
