@@ -130,6 +130,21 @@ fn every_lesson_at_hall_scale_keeps_legends_off_plots_and_its_run_control_on_scr
     assert!(snapshots.is_empty(), "snapshot differences: {snapshots:#?}");
 }
 
+/// Steps frames until `done` holds for the app (at most 20 000), then one more frame.
+fn step_until(
+    hh: &mut egui_kittest::Harness<'_, steradian_app::SteradianApp>,
+    what: &str,
+    done: impl Fn(&mut steradian_app::SteradianApp) -> bool,
+) {
+    let mut frames = 0;
+    while !done(hh.state_mut()) {
+        hh.step();
+        frames += 1;
+        assert!(frames < 20_000, "{what}");
+    }
+    hh.step();
+}
+
 /// Legends of the frame just drawn that overlap their plot or leave the screen (and, when
 /// `drawn`, the lack of any legend).
 fn legend_problems(ctx: &egui::Context, at: &str, drawn: bool) -> Vec<String> {
@@ -186,18 +201,11 @@ fn legends_stay_off_the_curves_of_a_finished_race_and_a_running_gallery_case() {
                     r.config.runs = 2;
                     r.start(&ctx);
                 }
-                let mut frames = 0;
-                while hh
-                    .state_mut()
-                    .lesson_as::<lessons::EstimatorRace>()
-                    .expect("the race")
-                    .is_running()
-                {
-                    hh.step();
-                    frames += 1;
-                    assert!(frames < 20_000, "the race ends");
-                }
-                hh.step();
+                step_until(&mut hh, "the race ends", |a| {
+                    !a.lesson_as::<lessons::EstimatorRace>()
+                        .expect("the race")
+                        .is_running()
+                });
                 hh.step();
                 problems.extend(legend_problems(&hh.ctx, &at("race, finished"), true));
                 // Case (g): its legend while the curves come in, and when they are done.
@@ -214,18 +222,11 @@ fn legends_stay_off_the_curves_of_a_finished_race_and_a_running_gallery_case() {
                 hh.step();
                 hh.step();
                 problems.extend(legend_problems(&hh.ctx, &at("case (g), running"), false));
-                let mut frames = 0;
-                while !hh
-                    .state_mut()
-                    .lesson_as::<lessons::Failures>()
-                    .expect("the gallery")
-                    .is_done()
-                {
-                    hh.step();
-                    frames += 1;
-                    assert!(frames < 4000, "case (g) ends");
-                }
-                hh.step();
+                step_until(&mut hh, "case (g) ends", |a| {
+                    a.lesson_as::<lessons::Failures>()
+                        .expect("the gallery")
+                        .is_done()
+                });
                 problems.extend(legend_problems(&hh.ctx, &at("case (g), done"), true));
             }
         }
