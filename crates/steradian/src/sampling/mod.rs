@@ -34,12 +34,14 @@
 use crate::math::Portable as _;
 
 pub mod area;
+mod area_sphere;
 pub mod points;
 pub mod polygon;
 pub mod small;
 pub mod spherical_rectangle;
 pub mod spherical_triangle;
 pub mod warps;
+mod warps_theta_phi;
 
 use crate::error::Result;
 use crate::geometry::unit;
