@@ -109,6 +109,22 @@ async function canvasStats(page) {
   return stats(await page.screenshot());
 }
 
+/** Screenshots every 250 ms (at most 10 s) until more than 1 % of a sample of the bytes
+ * differ from `before`; returns the last stats and how many bytes differ in all. */
+async function waitForChange(page, before) {
+  let after;
+  for (let i = 0; i < 40; i++) {
+    await page.waitForTimeout(250);
+    after = await canvasStats(page);
+    let diff = 0;
+    for (let k = 0; k < before.pixels.length; k += 97) if (before.pixels[k] !== after.pixels[k]) diff++;
+    if (diff > before.pixels.length / 97 * 0.01) break;
+  }
+  let changed = 0;
+  for (let i = 0; i < before.pixels.length; i++) if (before.pixels[i] !== after.pixels[i]) changed++;
+  return { after, changed };
+}
+
 test("the web app draws, follows hash links and changes the view", { timeout: 180_000 }, async () => {
   assert.ok(existsSync(path.join(root, "web", "pkg", "steradian_app_bg.wasm")),
     "web/pkg is missing: run scripts/build_web.sh first");
@@ -151,34 +167,16 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
       document.body.appendChild(a);
     });
     await page.click("#test-link");
-    let second;
-    for (let i = 0; i < 40; i++) {
-      await page.waitForTimeout(250);
-      second = await canvasStats(page);
-      let diff = 0;
-      for (let k = 0; k < first.pixels.length; k += 97) if (first.pixels[k] !== second.pixels[k]) diff++;
-      if (diff > first.pixels.length / 97 * 0.01) break;
-    }
+    const { after: second, changed } = await waitForChange(page, first);
     await page.screenshot({ path: path.join(out, "web-solid-angle.png") });
     assert.equal(await page.evaluate(() => location.hash), "#solid-angle", "hash kept");
-    let changed = 0;
-    for (let i = 0; i < first.pixels.length; i++) if (first.pixels[i] !== second.pixels[i]) changed++;
     assert.ok(changed > first.pixels.length * 0.01,
       `the view did not change: ${changed} of ${first.pixels.length} bytes differ`);
 
     // Lesson 11 by its hash: the visibility lesson opens and draws its own view.
     await page.evaluate(() => { location.hash = "#visibility"; });
-    let third;
-    for (let i = 0; i < 40; i++) {
-      await page.waitForTimeout(250);
-      third = await canvasStats(page);
-      let diff = 0;
-      for (let k = 0; k < second.pixels.length; k += 97) if (second.pixels[k] !== third.pixels[k]) diff++;
-      if (diff > second.pixels.length / 97 * 0.01) break;
-    }
+    const { changed: moved } = await waitForChange(page, second);
     await page.screenshot({ path: path.join(out, "web-visibility.png") });
-    let moved = 0;
-    for (let i = 0; i < second.pixels.length; i++) if (second.pixels[i] !== third.pixels[i]) moved++;
     assert.ok(moved > second.pixels.length * 0.01,
       `#visibility did not change the view: ${moved} of ${second.pixels.length} bytes differ`);
 
@@ -189,17 +187,8 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     await page.waitForTimeout(500);
     const before = await canvasStats(page);
     for (let i = 0; i < 3; i++) await page.keyboard.press("Control+Equal");
-    let zoomed;
-    for (let i = 0; i < 40; i++) {
-      await page.waitForTimeout(250);
-      zoomed = await canvasStats(page);
-      let diff = 0;
-      for (let k = 0; k < before.pixels.length; k += 97) if (before.pixels[k] !== zoomed.pixels[k]) diff++;
-      if (diff > before.pixels.length / 97 * 0.01) break;
-    }
+    const { changed: scaled } = await waitForChange(page, before);
     await page.screenshot({ path: path.join(out, "web-zoomed.png") });
-    let scaled = 0;
-    for (let i = 0; i < before.pixels.length; i++) if (before.pixels[i] !== zoomed.pixels[i]) scaled++;
     assert.ok(scaled > before.pixels.length * 0.01,
       `Ctrl+= did not change the view: ${scaled} of ${before.pixels.length} bytes differ`);
     assert.equal(await page.evaluate(() => window.devicePixelRatio), dpr,

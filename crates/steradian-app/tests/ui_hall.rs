@@ -60,17 +60,7 @@ fn every_lesson_at_hall_scale_keeps_legends_off_plots_and_its_run_control_on_scr
                     if (zoom - scale).abs() > 1e-6 {
                         problems.push(format!("{at}: zoom {zoom}, not {scale}"));
                     }
-                    for p in legend_log(&hh.ctx) {
-                        if p.legend.shrink(0.5).intersects(p.plot.shrink(0.5)) {
-                            problems.push(format!(
-                                "{at}: legend {:?} over plot {:?}",
-                                p.legend, p.plot
-                            ));
-                        }
-                        if !screen.expand(1.0).contains_rect(p.legend) {
-                            problems.push(format!("{at}: legend {:?} off screen", p.legend));
-                        }
-                    }
+                    problems.extend(legend_problems(&hh.ctx, &at, false));
                     if presentation {
                         let list = lang.tr("Уроки", "Lessons");
                         if hh.query_all_by_label(list).next().is_some() {
