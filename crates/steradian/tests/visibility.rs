@@ -98,7 +98,15 @@ fn penumbra_matches_an_area_quadrature_with_shadow_rays() {
         (got - want).abs() < 2e-4 * want,
         "exact {got} vs quadrature {want}"
     );
-    assert!(ev.error_bound < 1e-12 * got, "bound {}", ev.error_bound);
+    // The sphere's rim bounds the visible part: E⊥ along it is a closed form too.
+    assert_eq!(ev.error_bound, 0.0, "closed forms");
+    assert!(
+        ev.emitters[0]
+            .method
+            .ends_with("visible-part-stokes-closed-form"),
+        "{}",
+        ev.emitters[0].method
+    );
 }
 
 #[test]

@@ -140,7 +140,11 @@ fn coaxial_disks_one_in_front_of_the_other() {
         "back disk Ω",
     );
     assert!(e.occlusion);
-    assert!(e.error_bound < 1e-12 * e.irradiance, "{}", e.error_bound);
+    assert!(
+        e.error_bound == 0.0,
+        "E⊥ along rim arcs is a closed form: {}",
+        e.error_bound
+    );
 }
 
 #[test]
@@ -183,7 +187,11 @@ fn an_off_axis_sphere_in_front_of_a_sphere_and_of_a_disk() {
             1e-12,
             "Ω of far shape",
         );
-        assert!(e.error_bound <= 1e-12 * e.irradiance, "{}", e.error_bound);
+        assert!(
+            e.error_bound == 0.0,
+            "E⊥ along rim arcs is a closed form: {}",
+            e.error_bound
+        );
     }
 }
 

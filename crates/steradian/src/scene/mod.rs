@@ -153,9 +153,11 @@ pub struct Evaluation {
 
 /// The method names of the visible-part computation: convex pieces bounded by great
 /// circles with Lambert's formula, or (where a disk's or a sphere's rim bounds the
-/// visible part) Stokes contours with Gauss–Kronrod rim arcs.
+/// visible part) Stokes contours with rim arcs in closed form, or by Gauss–Kronrod where
+/// the closed form was not available (P on a rim's cone).
 const VISIBLE_METHOD: &str = "visible-pieces-lambert";
-const VISIBLE_RIM_METHOD: &str = "visible-part-stokes-gauss-kronrod";
+const VISIBLE_RIM_METHOD: &str = "visible-part-stokes-closed-form";
+const VISIBLE_RIM_QUADRATURE_METHOD: &str = "visible-part-stokes-gauss-kronrod";
 
 fn sky_hidden_method(model: SkyModel) -> &'static str {
     match model {
@@ -409,9 +411,12 @@ impl Scene {
                     if lit {
                         error_bound += e.radiance() * part.projected_error;
                     }
-                    let rim = matches!(shape, Shape::Disk(_) | Shape::Sphere(_))
-                        || part.projected_error > 0.0;
-                    let method = if rim {
+                    let method = if part.projected_error > 0.0 {
+                        VISIBLE_RIM_QUADRATURE_METHOD
+                    } else if std::iter::once(shape)
+                        .chain(part.hidden_by.iter().map(|&j| &shapes[j]))
+                        .any(|s| matches!(s, Shape::Disk(_) | Shape::Sphere(_)))
+                    {
                         VISIBLE_RIM_METHOD
                     } else {
                         VISIBLE_METHOD

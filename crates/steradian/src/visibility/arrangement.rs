@@ -15,8 +15,9 @@
 //! * Ω = ∮ w·(ω × dω)/(1 + w·ω), w a unit vector whose antipode is outside the region;
 //! * ∫ (n·ω)² dω = Ω/3 + (1/3) ∮ (n·ω) n·(ω × dω) (from Δ(n·ω)² = −6((n·ω)² − 1/3)).
 //!
-//! Great-circle sub-arcs are integrated in closed form, circle sub-arcs by adaptive
-//! Gauss–Kronrod, whose error estimates are summed and reported. A curve listed but not on
+//! Great-circle sub-arcs are integrated in closed form; circle sub-arcs in closed form for
+//! E⊥ ([`Circle::projected_arc`]) and by adaptive Gauss–Kronrod for Ω and the second moment
+//! (elliptic integrals there), whose error estimates are summed and reported. A curve listed but not on
 //! the boundary costs only its classification: it contributes nothing.
 use super::circle::{self, Circle};
 use super::depth::Body;
@@ -302,7 +303,9 @@ pub(crate) fn integrate(
                         let l2 = v.length_squared();
                         n.dot(v) * n.dot(v.cross(dv)) / (l2 * l2.sqrt())
                     };
-                    let (e, ee) = circle::integrate(&fe, t0, t1, tol);
+                    let (e, ee) = c
+                        .projected_arc(n, t0, t1)
+                        .map_or_else(|| circle::integrate(&fe, t0, t1, tol), |e| (e, 0.0));
                     let (o, oe) = circle::integrate(&fo, t0, t1, tol);
                     let (m, me) = circle::integrate(&fm, t0, t1, tol);
                     out.projected += sigma * e;

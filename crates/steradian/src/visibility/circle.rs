@@ -1,7 +1,8 @@
 //! Cones over circles seen from P (disks, and spheres through their silhouette circle):
 //! the part of a convex spherical polygon inside such a cone, integrated by Stokes
-//! along its boundary (great-circle sub-arcs in closed form, rim arcs by adaptive
-//! Gauss–Kronrod with an error estimate).
+//! along its boundary: great-circle sub-arcs in closed form; rim arcs in closed form for
+//! E⊥ ([`Circle::projected_arc`]) and by adaptive Gauss–Kronrod for Ω and the second
+//! moment (elliptic integrals), with an error estimate.
 //!
 //! The rim is v(t) = c + r(e₁ cos t + e₂ sin t) relative to P, with (e₁ × e₂)·c > 0 so
 //! that increasing t runs counter-clockwise seen from P (interior on the left). Along any
@@ -10,6 +11,8 @@
 //! * Ω = ∮ w·(ω × dω)/(1 + w·ω) for a unit w whose antipode is not in the region (on a
 //!   great-circle arc from x to y this is the signed Van Oosterom–Strackee triangle
 //!   (w, x, y)).
+mod arc;
+
 use super::spherical::Piece;
 use crate::math::{Portable as _, orthonormal_basis, safe_sqrt};
 use glam::DVec3;
@@ -208,7 +211,7 @@ pub(crate) struct Integrals {
     pub projected: f64,
     /// Ω.
     pub solid_angle: f64,
-    /// Error estimate of `projected` (absolute).
+    /// Error estimate of `projected` (absolute; 0 unless a rim arc fell back on quadrature).
     pub projected_err: f64,
 }
 
@@ -287,7 +290,9 @@ pub(crate) fn piece_in_cone(q: &Piece, circle: &Circle, n: DVec3, tol: f64) -> I
     };
     let share = tol / set.len().max(1) as f64;
     for &(t0, t1) in &set {
-        let (e, err) = integrate(&fe, t0, t1, share);
+        let (e, err) = circle
+            .projected_arc(n, t0, t1)
+            .map_or_else(|| integrate(&fe, t0, t1, share), |e| (e, 0.0));
         out.projected += e;
         out.projected_err += err;
         out.solid_angle += integrate(&fo, t0, t1, 1e-15).0;

@@ -27,8 +27,10 @@
 //!    silhouette). A polygon piece minus a disk or sphere in front of it, and a disk or
 //!    sphere minus the polygons in front of it, are integrated by Stokes along the
 //!    boundary: great-circle sub-arcs in closed form (their crossings with the rim solve
-//!    A + B cos t + D sin t = 0 in closed form) and rim arcs by adaptive Gauss–Kronrod,
-//!    whose error estimate is reported ([`VisiblePart::projected_error`]).
+//!    A + B cos t + D sin t = 0 in closed form), and rim arcs in closed form for E⊥ (a
+//!    rational function of cos t and sin t) and by adaptive Gauss–Kronrod for Ω (an
+//!    elliptic integral). [`VisiblePart::projected_error`] is 0 unless the closed form was
+//!    not available on an arc (P on its cone) and quadrature stood in.
 //!
 //! 6. Where these pairwise closed forms do not apply (a sphere cutting a polygon's plane,
 //!    a disk crossing a polygon's plane with the polygon beyond the cut, two disks or
@@ -37,8 +39,9 @@
 //!    candidate boundary curve (outlines, the curves where two shapes are at the same
 //!    depth, the horizon) is cut at its crossings with the others, each sub-arc is
 //!    classified by nearest-hit rays cast just beside it, and the integrals are Stokes
-//!    line integrals along the sub-arcs that bound the visible part; circle arcs by
-//!    adaptive Gauss–Kronrod, whose error estimate is reported. The sky behind shapes is
+//!    line integrals along the sub-arcs that bound the visible part; E⊥ along circle arcs
+//!    in closed form as in 5, Ω and the second moment along them by adaptive
+//!    Gauss–Kronrod, whose error estimate is reported. The sky behind shapes is
 //!    done the same way where its moment of a rim-bounded part has no closed form here
 //!    (a cos θ or cap sky behind a disk or sphere, a sphere straddling the horizon).
 mod arrangement;
@@ -74,8 +77,9 @@ pub struct VisiblePart {
     pub projected: Option<f64>,
     /// Which other shapes (indices into the list given to [`analyse`]) hide some of it.
     pub hidden_by: Vec<usize>,
-    /// Estimated absolute error of `projected` from the quadrature of rim arcs, sr (0 when
-    /// every boundary is a great circle: closed forms only).
+    /// Estimated absolute error of `projected` from quadrature, sr: 0 when every boundary
+    /// arc had its closed form (great circles always; rim arcs unless P lies on the rim's
+    /// cone, where quadrature stands in).
     pub projected_error: f64,
 }
 
