@@ -177,6 +177,78 @@ impl Disc {
     }
 }
 
+impl Disc {
+    /// Fills a convex spherical polygon (unit or any-length directions from P, edges the
+    /// great-circle arcs between consecutive ones) where it lies above the horizon: the
+    /// polygon is cut by the horizon's great circle (Sutherland–Hodgman on directions),
+    /// fanned from its first vertex, and each spherical triangle split into triangles
+    /// with sides under 0.05 rad, so the filled area is the exact region to within a
+    /// fraction of a pixel.
+    pub fn fill_spherical(&self, painter: &egui::Painter, piece: &[DVec3], color: Color32) {
+        let local: Vec<DVec3> = piece
+            .iter()
+            .map(|&d| self.frame.to_local(d.normalize_or_zero()))
+            .collect();
+        let above = clip_to_horizon(&local);
+        if above.len() < 3 {
+            return;
+        }
+        let mut mesh = egui::Mesh::default();
+        let mut tri = |a: DVec3, b: DVec3, c: DVec3| {
+            let base = mesh.vertices.len() as u32;
+            for w in [a, b, c] {
+                let q = egui::pos2(
+                    self.center.x + self.radius * w.x as f32,
+                    self.center.y - self.radius * w.y as f32,
+                );
+                mesh.colored_vertex(q, color);
+            }
+            mesh.add_triangle(base, base + 1, base + 2);
+        };
+        for k in 1..above.len() - 1 {
+            split(above[0], above[k], above[k + 1], 7, &mut tri);
+        }
+        painter.add(egui::Shape::mesh(mesh));
+    }
+}
+
+/// The part of a convex spherical polygon (local frame) with z ≥ 0: Sutherland–Hodgman
+/// against the horizon, crossings where the chord between two vertices meets z = 0.
+fn clip_to_horizon(v: &[DVec3]) -> Vec<DVec3> {
+    let mut out = Vec::with_capacity(v.len() + 2);
+    for i in 0..v.len() {
+        let (a, b) = (v[i], v[(i + 1) % v.len()]);
+        if a.z >= 0.0 {
+            out.push(a);
+        }
+        if (a.z >= 0.0) != (b.z >= 0.0) {
+            let t = a.z / (a.z - b.z);
+            out.push((a + t * (b - a)).normalize_or_zero());
+        }
+    }
+    out
+}
+
+/// Calls `emit` on spherical sub-triangles of (a, b, c) whose sides are at most about
+/// 0.05 rad (a chord then strays from its arc by under 1/3000 of the disc's radius),
+/// splitting four ways at the sides' midpoints pushed back onto the sphere.
+fn split(a: DVec3, b: DVec3, c: DVec3, depth: u32, emit: &mut impl FnMut(DVec3, DVec3, DVec3)) {
+    const COS_LIMIT: f64 = 0.99875; // cos 0.05
+    if depth == 0 || (a.dot(b) >= COS_LIMIT && b.dot(c) >= COS_LIMIT && c.dot(a) >= COS_LIMIT) {
+        emit(a, b, c);
+        return;
+    }
+    let (ab, bc, ca) = (
+        (a + b).normalize_or_zero(),
+        (b + c).normalize_or_zero(),
+        (c + a).normalize_or_zero(),
+    );
+    split(a, ab, ca, depth - 1, emit);
+    split(ab, b, bc, depth - 1, emit);
+    split(ca, bc, c, depth - 1, emit);
+    split(ab, bc, ca, depth - 1, emit);
+}
+
 /// One shape of a scene as the flat and 3-D views outline it: points of its boundary
 /// (polygon vertices; 48 points of a disk's rim or of a sphere's silhouette seen from
 /// the receiver) and whether it is a lamp (else a blocker).

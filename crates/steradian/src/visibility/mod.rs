@@ -271,6 +271,56 @@ impl Analysis {
         &self.parts[i]
     }
 
+    /// The visible part of shape `i` as exact convex spherical polygons, for drawing it:
+    /// each piece a list of unit directions from P (at least three), counter-clockwise
+    /// seen from P looking out, its edges the great-circle arcs between consecutive
+    /// directions; the pieces are disjoint and cover the directions in which shape `i`
+    /// is the nearest surface (the whole sphere of directions, not clipped to the
+    /// horizon). `None` where nothing hides the shape (its own outline is its visible
+    /// part) or where a disk or a sphere bounds the visible part (rim arcs, not great
+    /// circles).
+    ///
+    /// # Panics
+    /// When `i` is out of range.
+    ///
+    /// ```
+    /// use steradian::geometry::{Receiver, Rectangle, Shape};
+    /// use steradian::{visibility, DVec3};
+    /// // A 2 × 2 lamp at height 2 with a unit square blocker at height 1 over its
+    /// // quarter x, y > 0: what is seen of the lamp is the rest, an L of solid angle
+    /// // Ω(lamp) − Ω(blocker's shadow) (the shadow is the lamp's quarter x, y ∈ [0, 1]·2).
+    /// let p = Receiver::new(DVec3::ZERO, DVec3::Z).unwrap();
+    /// let lamp = Rectangle::new(DVec3::new(-1.0, -1.0, 2.0), [DVec3::X * 2.0, DVec3::Y * 2.0]).unwrap();
+    /// let block = Rectangle::new(DVec3::new(0.0, 0.0, 1.0), [DVec3::X * 0.5, DVec3::Y * 0.5]).unwrap();
+    /// let shapes = [Shape::Rectangle(lamp), Shape::Rectangle(block)];
+    /// let names = ["emitter[0]".to_string(), "occluder[0]".to_string()];
+    /// let a = visibility::analyse(&p, &shapes, &names).unwrap();
+    /// let pieces = a.visible_pieces(0).unwrap();
+    /// // Each piece's solid angle by Van Oosterom–Strackee over a vertex fan.
+    /// let tri = |a: DVec3, b: DVec3, c: DVec3| {
+    ///     2.0 * a.dot(b.cross(c)).atan2(1.0 + a.dot(b) + b.dot(c) + c.dot(a))
+    /// };
+    /// let seen: f64 = pieces
+    ///     .iter()
+    ///     .map(|q| (1..q.len() - 1).map(|k| tri(q[0], q[k], q[k + 1])).sum::<f64>())
+    ///     .sum();
+    /// // Ω of an axis-aligned rectangle [0, a] × [0, b] at height h from its corner:
+    /// // atan(ab / (h √(a² + b² + h²))); the lamp is four such 1 × 1 quarters at h = 2.
+    /// let quarter = (1.0_f64 / (2.0 * 6.0_f64.sqrt())).atan();
+    /// assert!((seen - 3.0 * quarter).abs() < 1e-14, "{seen}");
+    /// assert!(pieces.iter().flatten().all(|d| (d.length() - 1.0).abs() < 1e-15));
+    /// ```
+    #[must_use]
+    pub fn visible_pieces(&self, i: usize) -> Option<Vec<Vec<DVec3>>> {
+        let pieces = self.pieces[i].as_ref()?;
+        Some(
+            pieces
+                .iter()
+                .map(|q| q.iter().map(|v| v.normalize()).collect())
+                .collect(),
+        )
+    }
+
     /// The bounding cones of the shapes from P, in the order given to [`analyse`].
     #[must_use]
     pub fn cones(&self) -> &[BoundingCone] {

@@ -2,8 +2,8 @@
 //! E = ∫Ω L cosθ dω into ∫S L cosθ_i cosθ_o / R² dA because testing every direction
 //! against the light is awkward; with a blocker between P and the lamp the area form
 //! needs V(p, x), a shadow ray per sample, while direction sampling gets visibility from
-//! the nearest hit. The lamp's visible part is drawn on the projected hemisphere by the
-//! core's nearest-surface test; four estimators run side by side (hemisphere directions,
+//! the nearest hit. The lamp's visible part is drawn on the projected hemisphere from the
+//! core's exact visible pieces; four estimators run side by side (hemisphere directions,
 //! area with and without the shadow ray, solid angle) against the core's exact E with
 //! visibility and its sum of the parts.
 
@@ -19,7 +19,7 @@ mod settings;
 pub use run::{BLOCKED, Run};
 pub use settings::{KINDS, Settings};
 
-use run::{BLOCKER, CELLS, COLORS, LAMP, Mark, Method};
+use run::{BLOCKER, COLORS, LAMP, Mark, Method, SKY};
 
 use super::common::{self, Key, with_legend};
 use super::sampling::{self, SamplingRun};
@@ -54,27 +54,25 @@ impl Visibility {
         m.tracer.is_ok().then_some(m.estimate)
     }
 
-    /// The projected hemisphere: the visible part of the lamp (bright), its hidden part
-    /// (dim), the blocker, the sky; the outlines of lamp and blocker.
-    fn scene_panel(ui: &mut egui::Ui, run: &Run, (side, line): (f32, f32), blocker: bool) {
+    /// The projected hemisphere: the visible part of the lamp (bright, the core's exact
+    /// pieces), its hidden part (dim), the blocker, the sky; the outlines of lamp and
+    /// blocker.
+    fn scene_panel(
+        ui: &mut egui::Ui,
+        run: &Run,
+        (side, line): (f32, f32),
+        (blocker, sky): (bool, bool),
+    ) {
         let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
         let painter = ui.painter_at(rect);
         let disc = Disc::new(rect, DVec3::Z);
         disc.background(&painter, ui.visuals().text_color());
         if blocker {
-            let cell = 2.0 * disc.radius / CELLS as f32;
-            for (k, c) in run.cells.iter().enumerate() {
-                let Some(c) = c else { continue };
-                let (i, j) = ((k % CELLS) as f32, (k / CELLS) as f32);
-                let min = egui::pos2(
-                    disc.center.x - disc.radius + i * cell,
-                    disc.center.y - disc.radius + j * cell,
-                );
-                painter.rect_filled(
-                    egui::Rect::from_min_size(min, egui::vec2(cell, cell)),
-                    0.0,
-                    *c,
-                );
+            if sky {
+                painter.circle_filled(disc.center, disc.radius, SKY.gamma_multiply(0.35));
+            }
+            for (piece, color) in &run.regions {
+                disc.fill_spherical(&painter, piece, *color);
             }
         }
         if let Some(r) = &run.lamp {
@@ -269,7 +267,7 @@ impl Lesson for Visibility {
             ui.vertical(|ui| {
                 ui.set_width(side);
                 ui.label(lang.tr("что видит P", "what P sees"));
-                Self::scene_panel(ui, run, (side, cx.line), cx.step >= 1);
+                Self::scene_panel(ui, run, (side, cx.line), (cx.step >= 1, settings.sky));
             });
             for (i, m) in run.methods.iter().enumerate().take(shown) {
                 ui.vertical(|ui| {

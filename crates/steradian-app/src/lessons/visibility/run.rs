@@ -1,13 +1,14 @@
 //! The visibility lesson's run: the exact values of a setting, the visible-part picture
-//! of the projected hemisphere (from the core's nearest-surface test) and the four
+//! of the projected hemisphere (the core's exact visible pieces) and the four
 //! estimators' samples with what each panel draws of them.
 
 use eframe::egui::Color32;
 use glam::DVec3;
-use steradian::estimate::prepared::{HitTest, PreparedScene};
+use steradian::estimate::prepared::HitTest;
 use steradian::geometry::{Rectangle, Shape};
 use steradian::progressive::{RunningEstimate, Tracer};
 use steradian::sampling::area::invert_rectangle;
+use steradian::scene::Scene;
 
 use super::settings::{self, Exact, KINDS, Settings};
 use crate::hemisphere;
@@ -17,15 +18,16 @@ use crate::lessons::sampling::{self, Samples};
 pub const BLOCKED: Color32 = Color32::from_rgb(230, 70, 70);
 pub(super) const LAMP: Color32 = Color32::from_rgb(250, 230, 120);
 pub(super) const BLOCKER: Color32 = Color32::from_rgb(170, 170, 185);
-const SKY: Color32 = Color32::from_rgb(90, 140, 220);
+/// The lamp's hidden part: the lamp colour dimmed, opaque so that it reads the same over
+/// the blocker, the sky and the empty disc.
+const HIDDEN: Color32 = Color32::from_rgb(111, 105, 72);
+pub(super) const SKY: Color32 = Color32::from_rgb(90, 140, 220);
 pub(super) const COLORS: [Color32; 4] = [
     Color32::from_rgb(120, 160, 255),
     Color32::from_rgb(255, 140, 30),
     Color32::from_rgb(230, 90, 200),
     Color32::from_rgb(120, 220, 120),
 ];
-/// Cells per side of the visible-part picture.
-pub(super) const CELLS: usize = 64;
 
 /// What a panel draws of one sample.
 #[derive(Debug, Clone, Copy)]
@@ -57,8 +59,8 @@ pub struct Run {
     /// The blocker.
     pub(super) blocker: Option<Shape>,
     blocker_test: Option<HitTest>,
-    /// Per cell of the projected hemisphere (row-major, `CELLS`²): what P sees there.
-    pub(super) cells: Vec<Option<Color32>>,
+    /// What P sees, as exact spherical polygons to fill in order (see [`regions`]).
+    pub(super) regions: Vec<(Vec<DVec3>, Color32)>,
     /// The four estimators' runs, in panel order.
     pub(super) methods: Vec<Method>,
 }
@@ -68,36 +70,9 @@ impl Run {
         let scene = s.scene();
         let lamp = settings::lamp().ok();
         let blocker = s.blocker().ok();
-        let lamp_test = lamp.map(|r| HitTest::new(DVec3::ZERO, &Shape::Rectangle(r)));
         let blocker_test = blocker.as_ref().map(|b| HitTest::new(DVec3::ZERO, b));
-        let cells = match &scene {
-            Ok(sc) => {
-                let prepared = PreparedScene::new(sc);
-                let sky = s.sky;
-                (0..CELLS * CELLS)
-                    .map(|k| {
-                        let (i, j) = (k % CELLS, k / CELLS);
-                        let x = (2.0 * (i as f64 + 0.5) / CELLS as f64) - 1.0;
-                        let y = 1.0 - (2.0 * (j as f64 + 0.5) / CELLS as f64);
-                        let z2 = 1.0 - x * x - y * y;
-                        (z2 > 0.0).then(|| {
-                            let w = DVec3::new(x, y, z2.sqrt());
-                            let lamp_hit = lamp_test.as_ref().is_some_and(|t| t.hits(w));
-                            if prepared.nearest_emitter(w) == Some(0) {
-                                Some(LAMP)
-                            } else if lamp_hit {
-                                Some(LAMP.gamma_multiply(0.3))
-                            } else if blocker_test.as_ref().is_some_and(|t| t.hits(w)) {
-                                Some(BLOCKER.gamma_multiply(0.6))
-                            } else if sky {
-                                Some(SKY.gamma_multiply(0.35))
-                            } else {
-                                None
-                            }
-                        })?
-                    })
-                    .collect()
-            }
+        let regions = match &scene {
+            Ok(sc) => regions(sc),
             Err(_) => Vec::new(),
         };
         Self {
@@ -105,7 +80,7 @@ impl Run {
             lamp,
             blocker,
             blocker_test,
-            cells,
+            regions,
             methods: (0..KINDS.len())
                 .map(|i| Method {
                     tracer: s.tracer(i),
@@ -168,5 +143,99 @@ impl Samples for Run {
         }
         self.methods = methods;
         done
+    }
+}
+
+/// The projected hemisphere's picture as spherical polygons filled in this order: the
+/// blocker (grey), the whole lamp dimmed (so what stays dim is the lamp's hidden part),
+/// and the lamp's visible part bright: the core's exact pieces
+/// ([`steradian::visibility::Analysis::visible_pieces`]), or the whole lamp where nothing
+/// hides it. The sky, when on, is the disc's fill beneath them ([`SKY`]).
+pub(super) fn regions(scene: &Scene) -> Vec<(Vec<DVec3>, Color32)> {
+    let p = scene.receiver().point();
+    let lamp = scene.emitters()[0].shape();
+    let rel = |shape: &Shape| -> Vec<DVec3> {
+        shape
+            .polygon_vertices()
+            .unwrap_or_default()
+            .into_iter()
+            .map(|v| v - p)
+            .collect()
+    };
+    let mut out = Vec::new();
+    for b in scene.occluders() {
+        out.push((rel(b), BLOCKER.gamma_multiply(0.6)));
+    }
+    out.push((rel(lamp), HIDDEN));
+    let mut shapes = vec![lamp.clone()];
+    shapes.extend(scene.occluders().iter().cloned());
+    let names: Vec<String> = (0..shapes.len()).map(|i| format!("shape[{i}]")).collect();
+    let pieces = steradian::visibility::analyse(scene.receiver(), &shapes, &names)
+        .ok()
+        .and_then(|a| a.visible_pieces(0))
+        .unwrap_or_else(|| vec![rel(lamp)]);
+    out.extend(pieces.into_iter().map(|q| (q, LAMP)));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use steradian::estimate::prepared::PreparedScene;
+
+    /// Ω of a convex spherical polygon by a fan of Van Oosterom–Strackee triangles.
+    fn omega(q: &[DVec3]) -> f64 {
+        let u: Vec<DVec3> = q.iter().map(|d| d.normalize()).collect();
+        (1..u.len() - 1)
+            .map(|k| {
+                let (a, b, c) = (u[0], u[k], u[k + 1]);
+                2.0 * a
+                    .dot(b.cross(c))
+                    .atan2(1.0 + a.dot(b) + b.dot(c) + c.dot(a))
+            })
+            .sum()
+    }
+
+    #[test]
+    fn the_bright_pieces_are_where_the_lamp_is_the_nearest_hit() {
+        // Against ray casting (the core's nearest-surface test) on a midpoint (cos θ, φ)
+        // grid, equal-solid-angle cells, over the upper hemisphere (the lamp is above it).
+        for (x, tilt) in [(0.5, 0.0), (0.2, 20.0), (-0.1, -35.0)] {
+            let s = Settings {
+                blocker_x: x,
+                blocker_tilt_deg: tilt,
+                ..Settings::default()
+            };
+            let scene = s.scene().unwrap();
+            let bright: f64 = regions(&scene)
+                .iter()
+                .filter(|(_, c)| *c == LAMP)
+                .map(|(q, _)| omega(q))
+                .sum();
+            let prepared = PreparedScene::new(&scene);
+            let (nz, nphi) = (600, 2400);
+            let cell = (1.0 / f64::from(nz)) * (std::f64::consts::TAU / f64::from(nphi));
+            let mut cast = 0.0;
+            for i in 0..nz {
+                let z = (f64::from(i) + 0.5) / f64::from(nz);
+                let r = (1.0 - z * z).sqrt();
+                for j in 0..nphi {
+                    let phi = std::f64::consts::TAU * (f64::from(j) + 0.5) / f64::from(nphi);
+                    let w = DVec3::new(r * phi.cos(), r * phi.sin(), z);
+                    if prepared.nearest_emitter(w) == Some(0) {
+                        cast += cell;
+                    }
+                }
+            }
+            assert!(
+                (bright - cast).abs() < 3e-3 * cast,
+                "blocker x {x}, tilt {tilt}: pieces {bright} vs ray casting {cast}"
+            );
+            let whole = omega(&regions(&scene)[1].0).abs();
+            assert!(
+                bright < 0.95 * whole,
+                "{x} {tilt}: the blocker hides part of the lamp ({bright} of {whole})"
+            );
+        }
     }
 }
