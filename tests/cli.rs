@@ -84,6 +84,7 @@ fn eval_json_of_the_mixed_scene() {
                 "irradiance",
                 "method",
                 "visible_solid_angle",
+                "visible_solid_angle_error_bound",
                 "unoccluded_irradiance"
             ]),
             "{e}"

@@ -25,6 +25,7 @@ struct EmitterJson<'a> {
     irradiance: f64,
     method: &'a str,
     visible_solid_angle: f64,
+    visible_solid_angle_error_bound: f64,
     unoccluded_irradiance: f64,
 }
 
@@ -75,6 +76,7 @@ fn to_json(ev: &Evaluation) -> Result<String, String> {
                 irradiance: e.irradiance,
                 method: &e.method,
                 visible_solid_angle: e.visible_solid_angle,
+                visible_solid_angle_error_bound: e.visible_solid_angle_error,
                 unoccluded_irradiance: e.unoccluded_irradiance,
             })
             .collect(),

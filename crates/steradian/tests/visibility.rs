@@ -192,6 +192,9 @@ fn a_lamp_in_two_halves_behind_a_blocker_adds_up_to_the_whole() {
         e < w.emitters[0].unoccluded_irradiance,
         "the blocker hides some"
     );
+    // Great-circle pieces only: Ω is a closed form, with no quadrature error to report.
+    assert_eq!(w.emitters[0].visible_solid_angle_error, 0.0);
+    assert_eq!(w.error_bound, 0.0);
 }
 
 #[test]

@@ -187,6 +187,15 @@ fn an_off_axis_sphere_in_front_of_a_sphere_and_of_a_disk() {
             1e-12,
             "Ω of far shape",
         );
+        // Ω along a rim is quadrature, and says so: its estimate is reported, small, and
+        // covers the distance to the independent value (up to the reference's rounding).
+        let err = e.emitters[0].visible_solid_angle_error;
+        assert!(err > 0.0 && err < 1e-13, "Ω error estimate {err}");
+        assert!(
+            (e.emitters[0].visible_solid_angle - omega).abs() <= err + 1e-14 * omega,
+            "Ω within its estimate: {} vs {omega} ± {err}",
+            e.emitters[0].visible_solid_angle
+        );
         assert!(
             e.error_bound == 0.0,
             "E⊥ along rim arcs is a closed form: {}",

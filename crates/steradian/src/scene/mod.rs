@@ -99,6 +99,11 @@ pub struct EmitterResult {
     /// (over the whole sphere, below the horizon too); equals `solid_angle` when nothing
     /// hides any of it.
     pub visible_solid_angle: f64,
+    /// Estimated absolute error of `visible_solid_angle`, sr: 0 for closed forms (nothing
+    /// hidden, or the visible part bounded by great circles); where a disk's rim or a
+    /// sphere's silhouette bounds the visible part, the summed Gauss–Kronrod estimates of
+    /// its rim integrals (about 1e-15 sr).
+    pub visible_solid_angle_error: f64,
     /// Irradiance E at the receiver from the part of this emitter actually seen (nearest
     /// surface, emitting side toward the receiver, above the horizon), W m⁻².
     pub irradiance: f64,
@@ -425,12 +430,18 @@ impl Scene {
                 }
                 _ => (solid_angle, unoccluded, radiometry::method(shape)),
             };
+            let visible_solid_angle_error = if part.hidden {
+                part.solid_angle_error
+            } else {
+                0.0
+            };
             total += irradiance;
             emitters.push(EmitterResult {
                 index,
                 shape: shape.kind(),
                 solid_angle,
                 visible_solid_angle,
+                visible_solid_angle_error,
                 irradiance,
                 unoccluded_irradiance: unoccluded,
                 method: format!("{}, {irradiance_method}", solid_angle::method(shape)),

@@ -217,6 +217,8 @@ pub(crate) struct Totals {
     pub projected_err: f64,
     /// Ω, with the reference direction w given.
     pub solid_angle: f64,
+    /// Error estimate of `solid_angle` (the rim arcs' Gauss–Kronrod estimates).
+    pub solid_angle_err: f64,
     /// ∫ (n·ω)² dω (meaningful when w = n).
     pub second: f64,
     /// Error estimate of `second`.
@@ -320,6 +322,7 @@ pub(crate) fn integrate(
     }
     out.second = (out.solid_angle + m_sum) / 3.0;
     out.second_err += o_err / 3.0;
+    out.solid_angle_err = o_err;
     out
 }
 

@@ -213,6 +213,8 @@ pub(crate) struct Integrals {
     pub solid_angle: f64,
     /// Error estimate of `projected` (absolute; 0 unless a rim arc fell back on quadrature).
     pub projected_err: f64,
+    /// Error estimate of `solid_angle` (absolute; the rim arcs' Gauss–Kronrod estimates).
+    pub solid_angle_err: f64,
 }
 
 /// Signed Van Oosterom–Strackee solid angle of the triangle (w, x, y), unit vectors.
@@ -295,7 +297,9 @@ pub(crate) fn piece_in_cone(q: &Piece, circle: &Circle, n: DVec3, tol: f64) -> I
             .map_or_else(|| integrate(&fe, t0, t1, share), |e| (e, 0.0));
         out.projected += e;
         out.projected_err += err;
-        out.solid_angle += integrate(&fo, t0, t1, 1e-15).0;
+        let (o, o_err) = integrate(&fo, t0, t1, 1e-15);
+        out.solid_angle += o;
+        out.solid_angle_err += o_err;
     }
     out
 }

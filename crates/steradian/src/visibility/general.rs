@@ -64,6 +64,7 @@ impl Analysis {
             projected: hidden.then_some(up.projected.max(0.0)),
             hidden_by: if hidden { hidden_by } else { Vec::new() },
             projected_error: if hidden { up.projected_err } else { 0.0 },
+            solid_angle_error: if hidden { all.solid_angle_err } else { 0.0 },
         }
     }
 

@@ -29,8 +29,9 @@
 //!    boundary: great-circle sub-arcs in closed form (their crossings with the rim solve
 //!    A + B cos t + D sin t = 0 in closed form), and rim arcs in closed form for E⊥ (a
 //!    rational function of cos t and sin t) and by adaptive Gauss–Kronrod for Ω (an
-//!    elliptic integral). [`VisiblePart::projected_error`] is 0 unless the closed form was
-//!    not available on an arc (P on its cone) and quadrature stood in.
+//!    elliptic integral, whose error estimate is [`VisiblePart::solid_angle_error`]).
+//!    [`VisiblePart::projected_error`] is 0 unless the closed form was not available on
+//!    an arc (P on its cone) and quadrature stood in.
 //!
 //! 6. Where these pairwise closed forms do not apply (a sphere cutting a polygon's plane,
 //!    a disk crossing a polygon's plane with the polygon beyond the cut, two disks or
@@ -81,6 +82,11 @@ pub struct VisiblePart {
     /// arc had its closed form (great circles always; rim arcs unless P lies on the rim's
     /// cone, where quadrature stands in).
     pub projected_error: f64,
+    /// Estimated absolute error of `solid_angle` from quadrature, sr: 0 when the visible
+    /// part is bounded by great circles alone; where a disk's rim or a sphere's silhouette
+    /// bounds it, Ω along the rim is done by adaptive Gauss–Kronrod (to about 1e-15 sr;
+    /// for a disk an elliptic integral) and this is the sum of its error estimates.
+    pub solid_angle_error: f64,
 }
 
 /// The visibility of a list of shapes from one receiver: which overlap, and the visible
@@ -207,6 +213,7 @@ pub fn analyse(receiver: &Receiver, shapes: &[Shape], names: &[String]) -> Resul
             projected: None,
             hidden_by: Vec::new(),
             projected_error: 0.0,
+            solid_angle_error: 0.0,
         };
         if !others.is_empty() {
             match a.pairwise_part(i, &others, names, &mut part) {
@@ -349,7 +356,7 @@ impl Analysis {
         }
         let mut sa: f64 = vis.iter().map(|q| spherical::solid_angle(q)).sum();
         let mut ep = 0.0;
-        let mut err = 0.0;
+        let (mut err, mut sa_err) = (0.0, 0.0);
         let mut curved_cut = false;
         for q in &vis {
             let above = spherical::clip(q, n);
@@ -371,6 +378,7 @@ impl Analysis {
                     curved_cut = true;
                 }
                 sa -= whole.solid_angle;
+                sa_err += whole.solid_angle_err;
                 ep -= hid.projected;
                 err += hid.projected_err;
             }
@@ -380,6 +388,7 @@ impl Analysis {
             part.solid_angle = Some(sa.max(0.0));
             part.projected = Some(ep.max(0.0));
             part.projected_error = err;
+            part.solid_angle_error = sa_err;
             if !curved_cut {
                 self.pieces[i] = Some(vis);
             }
@@ -418,9 +427,11 @@ impl Analysis {
         }
         let (e_whole, sa_whole) = bodies::curved_closed(&self.receiver, &self.shapes[i])?;
         let tol = 1e-14 * e_whole.max(f64::MIN_POSITIVE);
-        let (mut ep, mut sa, mut err) = (e_whole, sa_whole, 0.0);
+        let (mut ep, mut sa, mut err, mut sa_err) = (e_whole, sa_whole, 0.0, 0.0);
         for q in &union {
-            sa -= circle::piece_in_cone(q, circle, n, tol).solid_angle;
+            let whole = circle::piece_in_cone(q, circle, n, tol);
+            sa -= whole.solid_angle;
+            sa_err += whole.solid_angle_err;
             if let Some(qa) = spherical::clip(q, n) {
                 let hid = circle::piece_in_cone(&qa, circle, n, tol);
                 ep -= hid.projected;
@@ -431,6 +442,7 @@ impl Analysis {
         part.solid_angle = Some(sa.max(0.0));
         part.projected = Some(ep.max(0.0));
         part.projected_error = err;
+        part.solid_angle_error = sa_err;
         Ok(())
     }
 }
