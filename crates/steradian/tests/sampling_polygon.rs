@@ -230,3 +230,32 @@ fn chi2_projected_polygon() {
     let p = chi2_pvalue(&smp, &|d| s.pdf(d), &z, FRAC_PI_2, 40, 100);
     assert!(p > 1e-3, "hexagon: p = {p}");
 }
+
+#[test]
+fn chi2_projected_polygon_with_the_zenith_outside() {
+    // Receivers whose normal misses the polygon: the azimuth map (wedges of the marginal
+    // CDF). The samples follow cosθ/E⊥, and not the uniform solid-angle density.
+    for (name, n, poly) in [
+        (
+            "square, receiver tilted 45°",
+            DVec3::new(1.0, 0.0, 1.0),
+            square(),
+        ),
+        (
+            "hexagon, receiver tilted toward it",
+            DVec3::new(0.5, 0.5, 1.0),
+            hexagon(),
+        ),
+    ] {
+        let f = Frame::from_normal(n).unwrap();
+        let s = ProjectedPolygon::new(DVec3::ZERO, f.n, &poly).unwrap();
+        assert!(s.invert(f.n).is_none(), "{name}: the zenith is outside");
+        let smp = samples(200_000, 11, &|u| s.sample(u).dir);
+        let p = chi2_pvalue(&smp, &|d| s.pdf(d), &f, FRAC_PI_2, 40, 100);
+        assert!(p > 1e-3, "{name}: p = {p}");
+        let sa = SolidAnglePolygon::new(DVec3::ZERO, &poly).unwrap();
+        let p = chi2_pvalue(&smp, &|d| sa.pdf(d), &f, FRAC_PI_2, 40, 100);
+        assert!(p < 1e-3, "{name}: projected samples vs 1/Ω: p = {p}");
+        assert_round_trip(name, &|u| s.sample(u).dir, &|d| s.invert(d));
+    }
+}

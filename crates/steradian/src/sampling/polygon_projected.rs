@@ -10,6 +10,10 @@ use crate::sampling::{DirectionSample, Frame};
 use glam::{DVec2, DVec3};
 use std::f64::consts::{PI, TAU};
 
+#[path = "polygon_wedges.rs"]
+mod wedges;
+use wedges::Wedges;
+
 /// Sutherland–Hodgman clip of a convex polygon to the half-space n·x ≥ 0.
 fn clip(v: &[DVec3], n: DVec3) -> Vec<DVec3> {
     let mut out = Vec::with_capacity(v.len() + 2);
@@ -85,11 +89,41 @@ enum Mode {
     },
     /// The zenith is outside: azimuth φ ∈ [φ₀, φ₁] (relative to `reference`) by the
     /// inverse of the marginal CDF, then r² uniform between the inner and outer radii.
+    /// The CDF in closed form per wedge (`wedges`), or (where the wedges could not be
+    /// formed or disagree with E⊥) by clipping the polygon at the meridian.
     Azimuth {
         reference: f64,
         phi0: f64,
         phi1: f64,
+        wedges: Option<Wedges>,
     },
+}
+
+/// The azimuth mode of a polygon whose clipped directions `dirs` (counter-clockwise)
+/// leave the zenith outside: the azimuth range relative to the directions' mean azimuth,
+/// and the closed-form wedges where their total reproduces `e_proj` to 1e-6.
+fn azimuth_mode(dirs: &[DVec3], e_proj: f64) -> Mode {
+    let c = dirs.iter().sum::<DVec3>();
+    let reference = c.y.atan2_p(c.x);
+    let rel = |d: &DVec3| {
+        let mut a = d.y.atan2_p(d.x) - reference;
+        if a > PI {
+            a -= TAU;
+        } else if a < -PI {
+            a += TAU;
+        }
+        a
+    };
+    let phi0 = dirs.iter().map(rel).fold(f64::INFINITY, f64::min);
+    let phi1 = dirs.iter().map(rel).fold(f64::NEG_INFINITY, f64::max);
+    let wedges =
+        Wedges::new(dirs, reference, &rel).filter(|w| (w.total() - e_proj).abs() <= 1e-6 * e_proj);
+    Mode::Azimuth {
+        reference,
+        phi0,
+        phi1,
+        wedges,
+    }
 }
 
 /// Projected-solid-angle sampling of a convex polygon at a one-sided receiver.
@@ -107,10 +141,16 @@ enum Mode {
 ///   Exact, closed form, and inverted in closed form.
 /// * Otherwise the polygon spans an azimuth range of at most π and D is
 ///   {(r, φ): φ₀ ≤ φ ≤ φ₁, r_in(φ) ≤ r ≤ r_out(φ)}. u₀ fixes φ through the marginal
-///   CDF F(φ) = E⊥(polygon ∩ {azimuth ≤ φ}) / E⊥ — the projected solid angle of the
-///   polygon clipped by the meridian plane at φ, in closed form by Lambert's formula —
-///   inverted by Newton's method with bisection safeguard (F′ = ½(r_out² − r_in²)/E⊥)
-///   to a few ulps; u₁ gives r² = r_in² + u₁(r_out² − r_in²).
+///   CDF F(φ) = E⊥(polygon ∩ {azimuth ≤ φ}) / E⊥. Between consecutive vertex azimuths
+///   the region is a wedge bounded by one near and one far edge, and each edge's share
+///   is closed form (an edge with plane normal m projects to the ellipse part
+///   r² = m_z²/(m_z² sin²χ + cos²χ), χ the azimuth from the edge's line of nodes, whose
+///   area from χa to χb is ½|m_z|·atan2(|m_z| sin(χb − χa), cos χa cos χb + m_z² sin χa
+///   sin χb)); F is inverted within its wedge by Newton's method with bisection
+///   safeguard (F′ = ½(r_out² − r_in²)/E⊥) to a few ulps; u₁ gives
+///   r² = r_in² + u₁(r_out² − r_in²). Where the wedges' total misses E⊥ by more than
+///   1e-6 (degenerate edges), F falls back to Lambert's formula on the polygon clipped
+///   by the meridian plane at φ.
 ///
 /// In both cases the pdf is exactly cosθ/E⊥ and [`ProjectedPolygon::invert`] exists.
 #[derive(Debug, Clone, PartialEq)]
@@ -243,24 +283,7 @@ impl ProjectedPolygon {
             }
             Mode::Sectors { cdf, arcs }
         } else {
-            let c = dirs.iter().sum::<DVec3>();
-            let reference = c.y.atan2_p(c.x);
-            let rel = |d: &DVec3| {
-                let mut a = d.y.atan2_p(d.x) - reference;
-                if a > PI {
-                    a -= TAU;
-                } else if a < -PI {
-                    a += TAU;
-                }
-                a
-            };
-            let phi0 = dirs.iter().map(rel).fold(f64::INFINITY, f64::min);
-            let phi1 = dirs.iter().map(rel).fold(f64::NEG_INFINITY, f64::max);
-            Mode::Azimuth {
-                reference,
-                phi0,
-                phi1,
-            }
+            azimuth_mode(&dirs, e_proj)
         };
         Ok(Self {
             frame,
@@ -351,8 +374,20 @@ impl ProjectedPolygon {
             }
             Mode::Azimuth {
                 reference,
+                wedges: Some(w),
+                ..
+            } => {
+                let (phi, lo, hi) = w.sample(u[0]);
+                let r2 = (lo + u[1] * (hi - lo)).clamp(0.0, 1.0);
+                let (dir, _) = Self::meridian(*reference, phi);
+                let r = r2.sqrt();
+                DVec3::new(r * dir.x, r * dir.y, safe_sqrt(1.0 - r2))
+            }
+            Mode::Azimuth {
+                reference,
                 phi0,
                 phi1,
+                wedges: None,
             } => {
                 let target = u[0] * self.e_dirs;
                 let (mut a, mut b) = (*phi0, *phi1);
@@ -466,21 +501,28 @@ impl ProjectedPolygon {
                 let lo = if k == 0 { 0.0 } else { cdf[k - 1] };
                 Some([lo + (cdf[k] - lo) * t, q.length_squared().min(1.0)])
             }
-            Mode::Azimuth { reference, .. } => {
+            Mode::Azimuth {
+                reference, wedges, ..
+            } => {
                 let mut phi = d.y.atan2_p(d.x) - reference;
                 if phi > PI {
                     phi -= TAU;
                 } else if phi < -PI {
                     phi += TAU;
                 }
-                let (f, lo, hi) = self.marginal(*reference, phi);
+                let (u0, lo, hi) = if let Some(w) = wedges {
+                    w.invert(phi)
+                } else {
+                    let (f, lo, hi) = self.marginal(*reference, phi);
+                    ((f / self.e_dirs).clamp(0.0, 1.0), lo, hi)
+                };
                 let r2 = d.x * d.x + d.y * d.y;
                 let u1 = if hi > lo {
                     ((r2 - lo) / (hi - lo)).clamp(0.0, 1.0)
                 } else {
                     0.0
                 };
-                Some([(f / self.e_dirs).clamp(0.0, 1.0), u1])
+                Some([u0, u1])
             }
         }
     }

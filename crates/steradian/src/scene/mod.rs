@@ -459,26 +459,13 @@ impl Scene {
                 solid_angle,
             });
         }
-        let sky = match &self.sky {
-            Some(s) => {
-                let unoccluded = finite_result("sky.irradiance", radiometry::sky_irradiance(s))?;
-                let (irradiance, hidden, err) = vis.sky_irradiance(s, &names)?;
-                error_bound += err;
-                let irradiance = finite_result("sky.irradiance", irradiance)?;
-                occlusion |= hidden;
-                total += irradiance;
-                Some(SkyResult {
-                    irradiance,
-                    unoccluded_irradiance: unoccluded,
-                    method: if hidden {
-                        sky_hidden_method(s.model()).to_string()
-                    } else {
-                        sky_method(s.model()).to_string()
-                    },
-                })
-            }
-            None => None,
-        };
+        let sky = self.evaluate_sky(&vis, &names)?;
+        if let Some((result, hidden, err)) = &sky {
+            error_bound += err;
+            occlusion |= hidden;
+            total += result.irradiance;
+        }
+        let sky = sky.map(|(result, _, _)| result);
         Ok(Evaluation {
             emitters,
             occluders,
@@ -487,6 +474,32 @@ impl Scene {
             error_bound,
             occlusion,
         })
+    }
+
+    /// The sky's part of [`Scene::evaluate`]: its result, whether shapes hide part of it
+    /// and the quadrature estimate of its error; `None` without a sky.
+    fn evaluate_sky(
+        &self,
+        vis: &visibility::Analysis,
+        names: &[String],
+    ) -> Result<Option<(SkyResult, bool, f64)>> {
+        let Some(s) = &self.sky else {
+            return Ok(None);
+        };
+        let unoccluded = finite_result("sky.irradiance", radiometry::sky_irradiance(s))?;
+        let (irradiance, hidden, err) = vis.sky_irradiance(s, names)?;
+        let irradiance = finite_result("sky.irradiance", irradiance)?;
+        let method = if hidden {
+            sky_hidden_method(s.model())
+        } else {
+            sky_method(s.model())
+        };
+        let result = SkyResult {
+            irradiance,
+            unoccluded_irradiance: unoccluded,
+            method: method.to_string(),
+        };
+        Ok(Some((result, hidden, err)))
     }
 
     /// Whether a one-sided planar emitter shows the receiver its emitting side (the side
