@@ -33,6 +33,7 @@
 
 use crate::error::{Error, Result, finite_result, finite_vec};
 use crate::estimate::estimators::{EstimatorKind, build_sample_estimator};
+use crate::estimate::runs::SampleEstimator;
 use crate::geometry::Receiver;
 use crate::sampling::points::{PointSet, Points};
 use crate::scene::Scene;
@@ -332,6 +333,12 @@ fn pixel_mean(
     run: u64,
 ) -> Result<f64> {
     let est = build_sample_estimator(estimator, scene)?;
+    sample_mean(est.as_ref(), spp, seed, run)
+}
+
+/// The mean of `spp` samples of the built estimator `est` with the points of run `run`
+/// of seed `seed`.
+fn sample_mean(est: &dyn SampleEstimator, spp: u32, seed: u64, run: u64) -> Result<f64> {
     let dims = est.dims();
     let n = u64::from(spp);
     let gens = (0..dims)
@@ -387,6 +394,65 @@ pub fn estimate_rows(
             })
             .collect()
     })
+}
+
+/// Several passes of [`estimate_rows`] at once: for each `(spp, seed)` of `passes`, the
+/// values [`estimate_rows`] gives with that `spp` and `seed`, bit for bit, but with each
+/// pixel's estimator built once for all the passes (its setup — the receiver's scene,
+/// the shapes' ray tests and the samplers — costs about as much as tens of samples, so
+/// a progressive image of passes 1, 1, 2, 4, 8 spp done one call per pass pays it five
+/// times). Returns one row-major `rows.len() × width` vector per pass, W m⁻².
+///
+/// # Errors
+/// As [`estimate_rows`] for every pass; `passes: must not be empty`.
+///
+/// ```
+/// use steradian::picture::{estimate_rows, estimate_rows_passes, Floor};
+/// use steradian::estimate::estimators::EstimatorKind;
+/// use steradian::prelude::*;
+/// let scene = Scene::unit_square();
+/// let floor = Floor::new(DVec3::new(-1.0, -1.0, 0.0), DVec3::X * 2.0, DVec3::Y * 2.0)?;
+/// let kind = EstimatorKind::Area;
+/// let both = estimate_rows_passes(&scene, &floor, 4, 4, kind, &[(1, 7), (2, 8)], 0..4)?;
+/// assert_eq!(both[0], estimate_rows(&scene, &floor, 4, 4, kind, 1, 7, 0..4)?);
+/// assert_eq!(both[1], estimate_rows(&scene, &floor, 4, 4, kind, 2, 8, 0..4)?);
+/// # Ok::<(), steradian::Error>(())
+/// ```
+pub fn estimate_rows_passes(
+    scene: &Scene,
+    floor: &Floor,
+    width: usize,
+    height: usize,
+    estimator: EstimatorKind,
+    passes: &[(u32, u64)],
+    rows: Range<usize>,
+) -> Result<Vec<Vec<f64>>> {
+    check_size(width, height, &rows)?;
+    if passes.is_empty() {
+        return Err(Error::invalid("passes", "must not be empty"));
+    }
+    for &(spp, _) in passes {
+        check_sampling(width, height, estimator, spp)?;
+    }
+    let k = passes.len();
+    // Row j holds the k passes' values of its pixels, pixel-major.
+    let flat = map_rows(rows.clone(), |j| {
+        let mut out = Vec::with_capacity(width * k);
+        for i in 0..width {
+            let s = pixel_scene(scene, floor, (i, j), (width, height))?;
+            let est = build_sample_estimator(estimator, &s)?;
+            let run = (j * width + i) as u64;
+            for &(spp, seed) in passes {
+                out.push(sample_mean(est.as_ref(), spp, seed, run)?);
+            }
+        }
+        Ok(out)
+    })?;
+    let mut out = vec![Vec::with_capacity(rows.len() * width); k];
+    for (n, v) in flat.into_iter().enumerate() {
+        out[n % k].push(v);
+    }
+    Ok(out)
 }
 
 /// The Monte Carlo image of `floor`: [`estimate_rows`] over all rows.

@@ -4,7 +4,9 @@
 #![allow(clippy::unwrap_used)] // tests: unexpected errors should fail loudly
 
 use steradian::estimate::estimators::EstimatorKind;
-use steradian::picture::{Floor, estimate_image, estimate_rows, exact_image, exact_rows};
+use steradian::picture::{
+    Floor, estimate_image, estimate_rows, estimate_rows_passes, exact_image, exact_rows,
+};
 use steradian::prelude::*;
 
 /// Lambert's formula for a convex polygon wholly above the receiver's horizon:
@@ -197,6 +199,36 @@ fn monte_carlo_images_are_unbiased_and_the_biased_estimator_is_caught() {
     let mc = estimate_image(&scene, &floor(), w, h, kind, 64, 11).unwrap();
     let z = z_score(&mc.values, &exact.values);
     assert!(z > 5.0, "the bias shows: z = {z}");
+}
+
+#[test]
+fn passes_built_once_per_pixel_are_the_single_passes_and_unbiased() {
+    let (w, h) = (16, 16);
+    let scene = blocker();
+    let f = floor();
+    let exact = exact_image(&scene, &f, w, h).unwrap();
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for name in ["projected-solid-angle", "solid-angle", "area"] {
+        let kind = EstimatorKind::from_name(name).unwrap();
+        let passes = [(1, 5), (2, 6), (64, 11)];
+        let all = estimate_rows_passes(&scene, &f, w, h, kind, &passes, 3..9).unwrap();
+        assert_eq!(all.len(), passes.len(), "{name}: one vector per pass");
+        for (got, &(spp, seed)) in all.iter().zip(&passes) {
+            let one = estimate_rows(&scene, &f, w, h, kind, spp, seed, 3..9).unwrap();
+            assert_eq!(bits(got), bits(&one), "{name}: pass ({spp}, {seed})");
+        }
+        let whole = estimate_rows_passes(&scene, &f, w, h, kind, &passes[2..], 0..h).unwrap();
+        let z = z_score(&whole[0], &exact.values);
+        assert!(z.abs() < 5.0, "{name}: z = {z}");
+    }
+    let kind = EstimatorKind::from_name("area").unwrap();
+    let err = estimate_rows_passes(&scene, &f, w, h, kind, &[], 0..h).unwrap_err();
+    assert!(err.to_string().starts_with("passes:"), "{err}");
+    let err = estimate_rows_passes(&scene, &f, w, h, kind, &[(4, 1), (0, 2)], 0..h).unwrap_err();
+    assert!(
+        err.to_string().contains("spp") || err.to_string().contains("samples"),
+        "{err}"
+    );
 }
 
 #[test]
