@@ -17,8 +17,9 @@ pub struct Estimated {
     sum: Vec<f64>,
     /// Samples per pixel merged.
     pub spp: u32,
-    /// The pass being filled: its means, and how many rows are in.
-    pass: (Vec<f64>, usize),
+    /// The passes being filled (a group of passes comes in row by row, all its passes
+    /// at once): pass index, its means, and how many rows are in.
+    pending: Vec<(u32, Vec<f64>, usize)>,
     /// (samples per pixel, RMSE against the exact image in W/m²) after each merged pass.
     pub rmse: Vec<[f64; 2]>,
     /// The core's first error for this estimator (e.g. it does not apply to the scene).
@@ -99,7 +100,7 @@ impl Images {
                     kind,
                     sum: vec![0.0; n],
                     spp: 0,
-                    pass: (vec![f64::NAN; n], 0),
+                    pending: Vec::new(),
                     rmse: Vec::new(),
                     error: None,
                     error_p99: None,
@@ -116,7 +117,8 @@ impl Images {
     }
 
     /// Takes a finished piece of work; a pass is merged when its last row is in (the
-    /// work comes in order, so passes complete in order).
+    /// work comes in order, and the passes of a group row by row in pass order, so
+    /// passes complete in order).
     pub fn push(&mut self, done: Done) {
         let w = self.width;
         let range = done.rows.start * w..done.rows.end * w;
@@ -137,20 +139,27 @@ impl Images {
                 let Some(est) = self.estimated.get_mut(kind) else {
                     return;
                 };
+                let slot = if let Some(i) = est.pending.iter().position(|p| p.0 == pass) {
+                    i
+                } else {
+                    est.pending.push((pass, vec![f64::NAN; w * height], 0));
+                    est.pending.len() - 1
+                };
+                let entry = &mut est.pending[slot];
                 match done.values {
-                    Ok(v) => est.pass.0[range].copy_from_slice(&v),
+                    Ok(v) => entry.1[range].copy_from_slice(&v),
                     Err(e) => {
                         est.error.get_or_insert(e);
                     }
                 }
-                est.pass.1 += rows;
-                if est.pass.1 >= height {
+                entry.2 += rows;
+                if entry.2 >= height {
+                    let (_, means, _) = est.pending.remove(slot);
                     let spp = pass_spp(pass);
-                    for (s, m) in est.sum.iter_mut().zip(&est.pass.0) {
+                    for (s, m) in est.sum.iter_mut().zip(&means) {
                         *s += f64::from(spp) * m;
                     }
                     est.spp += spp;
-                    est.pass = (vec![f64::NAN; w * height], 0);
                     let r = rmse(&self.exact, |k| est.mean(k));
                     if let Some(r) = r {
                         est.rmse.push([f64::from(est.spp), r]);
@@ -238,6 +247,28 @@ mod tests {
         // (3 + 0 + 2 · 1.5) / 4 = 1.5; the error against 1 is 0.5 at every pixel.
         assert_eq!(e.mean(3), 1.5);
         assert_eq!(e.rmse, vec![[1.0, 2.0], [2.0, 0.5], [4.0, 0.5]]);
+    }
+
+    #[test]
+    #[allow(clippy::float_cmp)] // exact by construction (dyadic values)
+    fn a_group_of_passes_row_by_row_merges_each_pass_by_itself() {
+        let mut im = Images::new(1, 2, &[EstimatorKind::Area]);
+        im.push(done(Task::Exact, 0..2, 0.0, 1));
+        let p = |pass| Task::Pass { kind: 0, pass };
+        // Row 0 of passes 0, 1, 2, then row 1 of each: as a group comes in.
+        im.push(done(p(0), 0..1, 4.0, 1));
+        im.push(done(p(1), 0..1, 8.0, 1));
+        im.push(done(p(2), 0..1, 1.0, 1));
+        assert_eq!(im.estimated[0].spp, 0, "no pass has all its rows");
+        im.push(done(p(0), 1..2, 4.0, 1));
+        assert_eq!(im.estimated[0].spp, 1);
+        im.push(done(p(1), 1..2, 8.0, 1));
+        im.push(done(p(2), 1..2, 1.0, 1));
+        let e = &im.estimated[0];
+        assert_eq!(e.spp, 4);
+        // (1 · 4 + 1 · 8 + 2 · 1) / 4 = 3.5 at both pixels; RMSE against 0 after each.
+        assert_eq!((e.mean(0), e.mean(1)), (3.5, 3.5));
+        assert_eq!(e.rmse, vec![[1.0, 4.0], [2.0, 6.0], [4.0, 3.5]]);
     }
 
     #[test]

@@ -1,10 +1,12 @@
 //! The picture lesson's work, run without blocking a frame: first the exact image of the
 //! floor (row by row, the core's [`picture::exact_rows`]), then Monte Carlo passes for
-//! every estimator in turn (the core's [`picture::estimate_rows`]). Pass p has
+//! every estimator in turn (the core's [`picture::estimate_rows_passes`]). Pass p has
 //! [`pass_spp`]`(p)` samples per pixel (1, 1, 2, 4, …) and its own seed, so that after
 //! pass p an estimator's image is the mean of 2ᵖ samples per pixel; a pass is merged into
 //! the shown image only when all its rows are in, and the image's RMSE against the exact
-//! one is recorded then.
+//! one is recorded then. The first [`FIRST_GROUP`] passes (to 16 samples per pixel) are
+//! computed together, row by row, so that each pixel's estimator is set up once for them
+//! (the setup costs about as much as tens of samples); later passes one at a time.
 //!
 //! On the desktop one worker thread takes the items in order (each item a few rows, which
 //! the core spreads over the rayon pool) and sends them over a channel, looking at a stop
@@ -57,7 +59,38 @@ pub fn passes(max_spp: u32) -> u32 {
     max_spp.max(1).ilog2() + 1
 }
 
-/// One piece of work: rows of the exact image, or rows of one pass of one estimator.
+/// Passes computed together as the first piece of work of each estimator: passes
+/// 0..=4, 1 + 1 + 2 + 4 + 8 = 16 samples per pixel.
+pub const FIRST_GROUP: u32 = 5;
+
+/// The groups of passes computed together: `0..FIRST_GROUP` (or fewer), then one pass
+/// per group up to the last of [`passes`]`(max_spp)`.
+#[must_use]
+pub fn groups(max_spp: u32) -> Vec<Range<u32>> {
+    let n = passes(max_spp);
+    let first = FIRST_GROUP.min(n);
+    std::iter::once(0..first)
+        .chain((first..n).map(|p| p..p + 1))
+        .collect()
+}
+
+/// One piece of work: rows of the exact image, or rows of a group of passes of one
+/// estimator.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Work {
+    /// Exact values.
+    Exact,
+    /// Passes `passes` of estimator `kind` (an index into [`Spec::kinds`]).
+    Passes {
+        /// Index into the spec's estimators.
+        kind: usize,
+        /// The passes.
+        passes: Range<u32>,
+    },
+}
+
+/// What a finished piece of work holds: rows of the exact image, or rows of one pass of
+/// one estimator.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Task {
     /// Exact values.
@@ -84,66 +117,79 @@ pub struct Done {
 
 impl Spec {
     /// The `index`-th piece of work when each piece is `chunk` rows: the exact image's
-    /// rows first, then pass 0 of every estimator, pass 1 of every estimator, …; `None`
-    /// past the end.
+    /// rows first, then the first group of passes of every estimator, the second group
+    /// of every estimator, … ([`groups`]); `None` past the end.
     #[must_use]
-    pub fn item(&self, index: usize, chunk: usize) -> Option<(Task, Range<usize>)> {
+    pub fn item(&self, index: usize, chunk: usize) -> Option<(Work, Range<usize>)> {
         let per_image = self.height.div_ceil(chunk);
         let rows = |k: usize| k * chunk..((k + 1) * chunk).min(self.height);
         if index < per_image {
-            return Some((Task::Exact, rows(index)));
+            return Some((Work::Exact, rows(index)));
         }
         let rest = index - per_image;
         let image = rest / per_image;
-        let (pass, kind) = (
+        let (group, kind) = (
             image / self.kinds.len().max(1),
             image % self.kinds.len().max(1),
         );
-        if self.kinds.is_empty() || pass >= passes(self.max_spp) as usize {
+        let passes = groups(self.max_spp).into_iter().nth(group)?;
+        if self.kinds.is_empty() {
             return None;
         }
-        Some((
-            Task::Pass {
-                kind,
-                pass: pass as u32,
-            },
-            rows(rest % per_image),
-        ))
+        Some((Work::Passes { kind, passes }, rows(rest % per_image)))
     }
 
     /// The number of pieces of work of `chunk` rows.
     #[must_use]
     pub fn items(&self, chunk: usize) -> usize {
         let per_image = self.height.div_ceil(chunk);
-        per_image * (1 + self.kinds.len() * passes(self.max_spp) as usize)
+        per_image * (1 + self.kinds.len() * groups(self.max_spp).len())
     }
 
-    /// Computes one piece of work with the core.
+    /// Computes one piece of work with the core: one [`Done`] per pass (one for the
+    /// exact rows).
     #[must_use]
-    pub fn compute(&self, task: &Task, rows: Range<usize>) -> Done {
-        let values = match task {
-            Task::Exact => picture::exact_rows(
-                &self.scene,
-                &self.floor,
-                self.width,
-                self.height,
-                rows.clone(),
-            ),
-            Task::Pass { kind, pass } => picture::estimate_rows(
-                &self.scene,
-                &self.floor,
-                self.width,
-                self.height,
-                self.kinds[*kind],
-                pass_spp(*pass),
-                self.seed.wrapping_add(u64::from(*pass)),
-                rows.clone(),
-            ),
-        };
-        Done {
-            task: task.clone(),
-            rows,
-            values: values.map_err(|e| e.to_string()),
+    pub fn compute(&self, work: &Work, rows: Range<usize>) -> Vec<Done> {
+        match work {
+            Work::Exact => vec![Done {
+                task: Task::Exact,
+                rows: rows.clone(),
+                values: picture::exact_rows(
+                    &self.scene,
+                    &self.floor,
+                    self.width,
+                    self.height,
+                    rows,
+                )
+                .map_err(|e| e.to_string()),
+            }],
+            Work::Passes { kind, passes } => {
+                let list: Vec<(u32, u64)> = passes
+                    .clone()
+                    .map(|p| (pass_spp(p), self.seed.wrapping_add(u64::from(p))))
+                    .collect();
+                let values = picture::estimate_rows_passes(
+                    &self.scene,
+                    &self.floor,
+                    self.width,
+                    self.height,
+                    self.kinds[*kind],
+                    &list,
+                    rows.clone(),
+                );
+                passes
+                    .clone()
+                    .enumerate()
+                    .map(|(n, pass)| Done {
+                        task: Task::Pass { kind: *kind, pass },
+                        rows: rows.clone(),
+                        values: match &values {
+                            Ok(v) => Ok(v[n].clone()),
+                            Err(e) => Err(e.to_string()),
+                        },
+                    })
+                    .collect()
+            }
         }
     }
 }
@@ -157,7 +203,7 @@ enum Runner {
     Sliced { next: usize, slice: Duration },
     #[cfg(not(target_arch = "wasm32"))]
     Threaded {
-        rx: mpsc::Receiver<Done>,
+        rx: mpsc::Receiver<Vec<Done>>,
         cancel: Arc<AtomicBool>,
         worker: Option<std::thread::JoinHandle<()>>,
     },
@@ -193,10 +239,10 @@ impl Job {
             let worker = std::thread::spawn(move || {
                 let mut k = 0;
                 while !c.load(Ordering::Relaxed) {
-                    let Some((task, rows)) = s.item(k, THREAD_CHUNK) else {
+                    let Some((work, rows)) = s.item(k, THREAD_CHUNK) else {
                         break;
                     };
-                    if tx.send(s.compute(&task, rows)).is_err() {
+                    if tx.send(s.compute(&work, rows)).is_err() {
                         break;
                     }
                     repaint();
@@ -237,12 +283,12 @@ impl Job {
     /// What finished since the last call, in order; in slice mode, first does one slice
     /// of work (at least one row).
     pub fn poll(&mut self) -> Vec<Done> {
-        let out: Vec<Done> = match &mut self.runner {
+        let items: Vec<Vec<Done>> = match &mut self.runner {
             Runner::Sliced { next, slice } => {
                 let t0 = Instant::now();
                 let mut out = Vec::new();
-                while let Some((task, rows)) = self.spec.item(*next, 1) {
-                    out.push(self.spec.compute(&task, rows));
+                while let Some((work, rows)) = self.spec.item(*next, 1) {
+                    out.push(self.spec.compute(&work, rows));
                     *next += 1;
                     if t0.elapsed() >= *slice {
                         break;
@@ -253,7 +299,8 @@ impl Job {
             #[cfg(not(target_arch = "wasm32"))]
             Runner::Threaded { rx, .. } => rx.try_iter().collect(),
         };
-        self.done_items += out.len();
+        self.done_items += items.len();
+        let out: Vec<Done> = items.into_iter().flatten().collect();
         if self.elapsed.is_none() && self.is_done() {
             self.elapsed = Some(self.started.elapsed());
         }
@@ -288,5 +335,73 @@ impl Drop for Job {
             // dropped channel; the UI never waits for it.
             drop(worker.take());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn groups_cover_every_pass_once_in_order() {
+        for max_spp in [1, 2, 16, 32, 1024] {
+            let all: Vec<u32> = groups(max_spp).into_iter().flatten().collect();
+            let want: Vec<u32> = (0..passes(max_spp)).collect();
+            assert_eq!(all, want, "max_spp {max_spp}");
+            let spp: u32 = all.iter().map(|&p| pass_spp(p)).sum();
+            assert_eq!(spp, max_spp, "the passes add up to max_spp {max_spp}");
+        }
+        assert_eq!(groups(64), vec![0..5, 5..6, 6..7]);
+    }
+
+    #[test]
+    fn items_are_the_exact_rows_then_each_group_of_every_estimator() {
+        let scene = Scene::unit_square();
+        let floor = Floor::new(
+            glam::DVec3::new(-1.0, -1.0, 0.0),
+            glam::DVec3::X * 2.0,
+            glam::DVec3::Y * 2.0,
+        )
+        .unwrap();
+        let spec = Spec {
+            scene,
+            floor,
+            width: 3,
+            height: 5,
+            kinds: vec![EstimatorKind::Area, EstimatorKind::SolidAngle],
+            seed: 1,
+            max_spp: 32,
+        };
+        let chunk = 2;
+        let n = spec.items(chunk);
+        let items: Vec<(Work, Range<usize>)> =
+            (0..n).map(|k| spec.item(k, chunk).unwrap()).collect();
+        assert!(spec.item(n, chunk).is_none(), "nothing past the end");
+        // 3 chunks of rows (2, 2, 1) per image: exact, then 2 groups × 2 estimators.
+        assert_eq!(n, 3 * (1 + 2 * 2));
+        assert!(items[..3].iter().all(|(w, _)| *w == Work::Exact));
+        let rows: Vec<Range<usize>> = items[..3].iter().map(|(_, r)| r.clone()).collect();
+        assert_eq!(rows, vec![0..2, 2..4, 4..5]);
+        let first = Work::Passes {
+            kind: 1,
+            passes: 0..FIRST_GROUP,
+        };
+        assert_eq!(items[6], (first, 0..2));
+        let last = Work::Passes {
+            kind: 1,
+            passes: 5..6,
+        };
+        assert_eq!(items[n - 1], (last, 4..5));
+        // Computing a group gives one finished piece per pass, with that pass's rows.
+        let done = spec.compute(&items[3].0, items[3].1.clone());
+        let tasks: Vec<Task> = done.iter().map(|d| d.task.clone()).collect();
+        let want: Vec<Task> = (0..FIRST_GROUP)
+            .map(|pass| Task::Pass { kind: 0, pass })
+            .collect();
+        assert_eq!(tasks, want);
+        assert!(
+            done.iter()
+                .all(|d| d.values.as_ref().unwrap().len() == 2 * 3)
+        );
     }
 }
