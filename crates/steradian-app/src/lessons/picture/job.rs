@@ -198,6 +198,11 @@ impl Spec {
 #[cfg(not(target_arch = "wasm32"))]
 const THREAD_CHUNK: usize = 8;
 
+/// The worker asks for a frame at most every this long while rows come in (and whenever an
+/// image's last rows are in).
+#[cfg(not(target_arch = "wasm32"))]
+const REPAINT_EVERY: Duration = Duration::from_millis(100);
+
 enum Runner {
     /// Web: items of one row, done in slices of `slice` per poll.
     Sliced { next: usize, slice: Duration },
@@ -238,14 +243,22 @@ impl Job {
             let (s, c) = (Arc::clone(&spec), Arc::clone(&cancel));
             let worker = std::thread::spawn(move || {
                 let mut k = 0;
+                let mut shown = Instant::now();
                 while !c.load(Ordering::Relaxed) {
                     let Some((work, rows)) = s.item(k, THREAD_CHUNK) else {
                         break;
                     };
+                    // An image's last rows, or a tenth of a second since the last frame:
+                    // a frame per item would cost a core's worth of drawing (software
+                    // rendering) beside the work.
+                    let ends_image = rows.end >= s.height;
                     if tx.send(s.compute(&work, rows)).is_err() {
                         break;
                     }
-                    repaint();
+                    if ends_image || shown.elapsed() >= REPAINT_EVERY {
+                        repaint();
+                        shown = Instant::now();
+                    }
                     k += 1;
                 }
             });
@@ -305,6 +318,15 @@ impl Job {
             self.elapsed = Some(self.started.elapsed());
         }
         out
+    }
+
+    /// Whether the work advances only in frames (slice mode, not finished): then every
+    /// frame should ask for the next. A worker thread asks for a frame itself when it has
+    /// items ready, so the UI does not redraw in between (on a machine with few cores the
+    /// frames would take the time the work needs).
+    #[must_use]
+    pub fn needs_frames(&self) -> bool {
+        matches!(self.runner, Runner::Sliced { .. }) && !self.is_done()
     }
 
     /// Whether every item is in.

@@ -176,6 +176,14 @@ impl Picture {
         !job.is_done()
     }
 
+    /// Whether the work advances only in frames (the browser's slices).
+    fn needs_frames(&self) -> bool {
+        self.work
+            .as_ref()
+            .and_then(|w| w.job.as_ref().ok())
+            .is_some_and(Job::needs_frames)
+    }
+
     /// Seconds from the start of the current work to its exact image and to 16 samples per
     /// pixel for every estimator that applies (`None` until reached).
     #[must_use]
@@ -382,7 +390,13 @@ impl Lesson for Picture {
     fn tick(&mut self, ctx: &egui::Context, _cx: Cx) {
         self.follow(ctx);
         if self.poll() {
-            ctx.request_repaint();
+            if self.needs_frames() {
+                ctx.request_repaint();
+            } else {
+                // The worker asks for a frame when rows are in; this only keeps the
+                // elapsed time and progress moving between them.
+                ctx.request_repaint_after(web_time::Duration::from_millis(250));
+            }
         }
     }
 
