@@ -350,9 +350,83 @@ pub fn outlines_3d(
     }
 }
 
+/// The radial projection of the closed loop `points` onto the sphere of `radius` about
+/// `center`: each edge cut into `per_edge` pieces and every point moved to
+/// center + radius·(x − center)/|x − center|, so a straight edge becomes its great-circle
+/// arc (the shape's outline as the solid angle sees it). Points at the centre are dropped.
+#[must_use]
+pub fn on_sphere(center: DVec3, radius: f64, points: &[DVec3], per_edge: u32) -> Vec<DVec3> {
+    let n = points.len();
+    let k = per_edge.max(1);
+    (0..n)
+        .flat_map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            (0..k).map(move |j| a.lerp(b, f64::from(j) / f64::from(k)))
+        })
+        .filter_map(|x| (x - center).try_normalize().map(|d| center + radius * d))
+        .collect()
+}
+
+/// Draws `outlines` projected onto the sphere of `radius` about `center` ([`on_sphere`])
+/// as closed polylines in the 3-D view, lamps in [`LAMP`], blockers in [`BLOCKER`].
+pub fn outlines_on_sphere_3d(
+    proj: &crate::sphere::Projector,
+    painter: &egui::Painter,
+    (center, radius): (DVec3, f64),
+    outlines: &[Outline],
+    width: f32,
+) {
+    for o in outlines {
+        let color = if o.lamp { LAMP } else { BLOCKER };
+        let per_edge = if o.points.len() > 8 { 1 } else { 16 };
+        let pts = on_sphere(center, radius, &o.points, per_edge);
+        let n = pts.len();
+        for i in 0..n {
+            proj.line(painter, pts[i], pts[(i + 1) % n], Stroke::new(width, color));
+        }
+    }
+}
+
 #[cfg(test)]
 mod outline_tests {
     use super::*;
+
+    #[test]
+    fn outlines_on_the_sphere_are_the_edges_great_circle_arcs() {
+        let c = DVec3::new(0.5, -0.25, 0.1);
+        let square = [
+            DVec3::new(-1.0, -1.0, 2.0),
+            DVec3::new(1.0, -1.0, 2.0),
+            DVec3::new(1.0, 1.0, 2.5),
+            DVec3::new(-1.0, 1.0, 2.5),
+        ];
+        let r = 1.5;
+        let pts = on_sphere(c, r, &square, 16);
+        assert_eq!(pts.len(), 64);
+        for (i, x) in pts.iter().enumerate() {
+            assert!(
+                ((*x - c).length() - r).abs() < 1e-14,
+                "point {i} on the sphere"
+            );
+            // On the great circle of its edge: in the plane through c and the edge.
+            let e = i / 16;
+            let (a, b) = (square[e] - c, square[(e + 1) % 4] - c);
+            let m = a.cross(b).normalize();
+            assert!(
+                (*x - c).dot(m).abs() < 1e-14,
+                "point {i} on its edge's great circle"
+            );
+        }
+        // Each vertex projects along its own ray from c.
+        for (v, x) in square.iter().zip(pts.iter().step_by(16)) {
+            let cos = (*v - c).normalize().dot((*x - c).normalize());
+            assert!((cos - 1.0).abs() < 1e-15, "{v} → {x}");
+        }
+        assert!(
+            on_sphere(c, r, &[c, c, c], 4).is_empty(),
+            "the centre is dropped"
+        );
+    }
 
     #[test]
     fn outlines_follow_the_scene_lamps_first_and_a_sphere_by_its_silhouette() {

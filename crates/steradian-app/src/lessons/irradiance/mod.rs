@@ -165,7 +165,7 @@ impl Lesson for Irradiance {
             run.map(|r| {
                 hemisphere::direction_points(
                     (self.run.generation() << 32) | r.estimate.count(),
-                    DVec3::ZERO,
+                    center,
                     1.0,
                     &r.dirs,
                 )
@@ -195,50 +195,22 @@ impl Lesson for Irradiance {
         let text = ui.visuals().text_color();
         proj.line(
             &painter,
-            DVec3::ZERO,
-            1.4 * n,
+            center,
+            center + 1.4 * n,
             egui::Stroke::new(2.5 * cx.line, Color32::LIGHT_GREEN),
         );
-        proj.text(&painter, 1.4 * n, "n", Color32::LIGHT_GREEN);
+        proj.text(&painter, center + 1.4 * n, "n", Color32::LIGHT_GREEN);
         if let Some(r) = run {
             hemisphere::outlines_3d(&proj, &painter, &r.others, 1.5 * cx.line);
+            // Their solid angles: the outlines projected onto the unit sphere about p
+            // (the first lamp's is filled by the view itself).
+            hemisphere::outlines_on_sphere_3d(&proj, &painter, (center, 1.0), &r.others, cx.line);
         }
-        proj.text(&painter, DVec3::ZERO, "p", text);
+        proj.text(&painter, center, "p", text);
         if cx.step >= 1
-            && let Some(last) = run.and_then(|r| r.last.as_ref())
-            && let Some(part) = last.parts.first()
+            && let Some(r) = run
         {
-            let color = run.map_or(Color32::WHITE, |r| {
-                hemisphere::contribution_color(
-                    last.contribution,
-                    r.exact.as_ref().copied().unwrap_or(1.0),
-                )
-            });
-            proj.line(
-                &painter,
-                DVec3::ZERO,
-                part.dir,
-                egui::Stroke::new(2.5 * cx.line, color),
-            );
-            // The foot of ω on the normal: the length cosθ.
-            proj.line(
-                &painter,
-                part.dir,
-                part.cos_theta * n,
-                egui::Stroke::new(1.0 * cx.line, Color32::GRAY),
-            );
-            proj.line(
-                &painter,
-                DVec3::ZERO,
-                part.cos_theta * n,
-                egui::Stroke::new(4.0 * cx.line, Color32::from_rgb(255, 140, 30)),
-            );
-            proj.text(
-                &painter,
-                part.dir,
-                &format!("ω, cosθ = {}", number(part.cos_theta)),
-                color,
-            );
+            last_direction(&proj, &painter, (center, n), r, cx.line);
         }
         if cx.step >= 1 && run.is_some_and(|r| r.estimate.count() == 0) {
             painter.text(
@@ -439,4 +411,50 @@ fn running_plot(ui: &mut egui::Ui, r: &Run, lang: crate::i18n::Lang) {
             .response
             .rect
     });
+}
+
+/// The run's last direction ω from p, its cos θ (the foot on the normal `n`) and its
+/// label, in the colour of its contribution; nothing before the first sample.
+fn last_direction(
+    proj: &sphere::Projector,
+    painter: &egui::Painter,
+    (center, n): (DVec3, DVec3),
+    run: &Run,
+    line: f32,
+) {
+    let Some(last) = run.last.as_ref() else {
+        return;
+    };
+    let Some(part) = last.parts.first() else {
+        return;
+    };
+    let color = hemisphere::contribution_color(
+        last.contribution,
+        run.exact.as_ref().copied().unwrap_or(1.0),
+    );
+    proj.line(
+        painter,
+        center,
+        center + part.dir,
+        egui::Stroke::new(2.5 * line, color),
+    );
+    // The foot of ω on the normal: the length cosθ.
+    proj.line(
+        painter,
+        center + part.dir,
+        center + part.cos_theta * n,
+        egui::Stroke::new(1.0 * line, Color32::GRAY),
+    );
+    proj.line(
+        painter,
+        center,
+        center + part.cos_theta * n,
+        egui::Stroke::new(4.0 * line, Color32::from_rgb(255, 140, 30)),
+    );
+    proj.text(
+        painter,
+        center + part.dir,
+        &format!("ω, cosθ = {}", number(part.cos_theta)),
+        color,
+    );
 }
