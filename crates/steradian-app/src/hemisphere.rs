@@ -212,6 +212,97 @@ impl Disc {
     }
 }
 
+impl Disc {
+    /// The hatch of the part of the projected hemisphere where `inside(d)` holds, `d` a
+    /// unit direction (world frame): lines at 45° every `spacing` points across the disc,
+    /// each cut into pieces of about 2 points, kept where the direction under the piece's
+    /// midpoint is inside (consecutive kept pieces joined). Screen segments.
+    #[must_use]
+    pub fn hatch_segments(&self, inside: impl Fn(DVec3) -> bool, spacing: f32) -> Vec<[Pos2; 2]> {
+        let r = f64::from(self.radius);
+        if !(r > 0.0 && spacing > 0.0) {
+            return Vec::new();
+        }
+        let gap = f64::from(spacing) / r;
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let screen = |x: f64, y: f64| {
+            egui::pos2(
+                self.center.x + (r * x) as f32,
+                self.center.y - (r * y) as f32,
+            )
+        };
+        let dir = |x: f64, y: f64| {
+            let z = (1.0 - x * x - y * y).max(0.0).sqrt();
+            self.frame.to_world(DVec3::new(x, y, z))
+        };
+        let mut out = Vec::new();
+        let lines = (1.0 / gap).floor() as i32;
+        for k in -lines..=lines {
+            let o = f64::from(k) * gap;
+            let half = (1.0 - o * o).max(0.0).sqrt();
+            let pieces = (2.0 * half * r / 2.0).ceil().max(1.0) as i32;
+            let len = 2.0 * half / f64::from(pieces);
+            // The line o·(1, 1)/√2 + t·(1, −1)/√2, |t| ≤ half.
+            let at = |t: f64| ((o + t) * h, (o - t) * h);
+            let mut start: Option<f64> = None;
+            for j in 0..=pieces {
+                let t0 = -half + f64::from(j) * len;
+                let keep = j < pieces && {
+                    let (x, y) = at(t0 + 0.5 * len);
+                    inside(dir(x, y))
+                };
+                match (keep, start) {
+                    (true, None) => start = Some(t0),
+                    (false, Some(a)) => {
+                        let ((xa, ya), (xb, yb)) = (at(a), at(t0));
+                        out.push([screen(xa, ya), screen(xb, yb)]);
+                        start = None;
+                    }
+                    _ => {}
+                }
+            }
+        }
+        out
+    }
+
+    /// Draws [`Disc::hatch_segments`] with `stroke`.
+    pub fn hatch(
+        &self,
+        painter: &egui::Painter,
+        inside: impl Fn(DVec3) -> bool,
+        spacing: f32,
+        stroke: Stroke,
+    ) {
+        for seg in self.hatch_segments(inside, spacing) {
+            painter.line_segment(seg, stroke);
+        }
+    }
+}
+
+/// Whether the unit direction `d` lies in the convex spherical polygon with vertex
+/// directions `q` (either orientation; not normalised): on the polygon's side of every
+/// edge's great circle, and in its hemisphere (not in the antipodal polygon).
+#[must_use]
+pub fn in_spherical_polygon(q: &[DVec3], d: DVec3) -> bool {
+    let n = q.len();
+    if n < 3
+        || q.iter()
+            .map(|v| v.normalize_or_zero())
+            .sum::<DVec3>()
+            .dot(d)
+            <= 0.0
+    {
+        return false;
+    }
+    let sides = (0..n).map(|i| q[i].cross(q[(i + 1) % n]).dot(d));
+    let (mut pos, mut neg) = (false, false);
+    for s in sides {
+        pos |= s > 0.0;
+        neg |= s < 0.0;
+    }
+    !(pos && neg)
+}
+
 /// The part of a convex spherical polygon (local frame) with z ≥ 0: Sutherland–Hodgman
 /// against the horizon, crossings where the chord between two vertices meets z = 0.
 fn clip_to_horizon(v: &[DVec3]) -> Vec<DVec3> {
@@ -390,6 +481,69 @@ pub fn outlines_on_sphere_3d(
 #[cfg(test)]
 mod outline_tests {
     use super::*;
+
+    #[test]
+    fn the_hatch_covers_exactly_where_inside_holds() {
+        let rect = egui::Rect::from_min_size(egui::pos2(10.0, 20.0), egui::vec2(200.0, 200.0));
+        let disc = Disc::new(rect, DVec3::Z);
+        let c = disc.center;
+        // Inside: the directions with x > 0 (world), i.e. the right half of the disc.
+        let segs = disc.hatch_segments(|d| d.x > 0.0, 8.0);
+        assert!(!segs.is_empty());
+        let mut len = 0.0;
+        for [a, b] in &segs {
+            for q in [a, b] {
+                assert!(q.x >= c.x - 2.0, "{q:?} right of the centre {c:?}");
+                assert!((*q - c).length() <= disc.radius + 0.5, "{q:?} in the disc");
+            }
+            len += (*b - *a).length();
+        }
+        // Half of the 45° lines' total length over the disc: Σ over offsets of the chords.
+        let r = f64::from(disc.radius);
+        let lines = (r / 8.0).floor() as i32;
+        let chords: f64 = (-lines..=lines)
+            .map(|k| {
+                let o = f64::from(k) * 8.0;
+                (r * r - o * o).max(0.0).sqrt()
+            })
+            .sum();
+        assert!(
+            (f64::from(len) - chords).abs() < 0.03 * chords,
+            "hatch length {len} vs half the chords {chords}"
+        );
+        assert!(disc.hatch_segments(|_| false, 8.0).is_empty());
+    }
+
+    #[test]
+    fn a_direction_is_in_a_spherical_polygon_on_its_side_of_every_edge() {
+        let square = [
+            DVec3::new(-1.0, -1.0, 2.0),
+            DVec3::new(1.0, -1.0, 2.0),
+            DVec3::new(1.0, 1.0, 2.0),
+            DVec3::new(-1.0, 1.0, 2.0),
+        ];
+        let mut reversed = square;
+        reversed.reverse();
+        for q in [&square[..], &reversed[..]] {
+            assert!(in_spherical_polygon(q, DVec3::Z));
+            assert!(in_spherical_polygon(
+                q,
+                DVec3::new(0.45, 0.0, 1.0).normalize()
+            ));
+            assert!(!in_spherical_polygon(
+                q,
+                DVec3::new(0.55, 0.0, 1.0).normalize()
+            ));
+            assert!(
+                !in_spherical_polygon(q, -DVec3::Z),
+                "not the antipodal square"
+            );
+        }
+        assert!(
+            !in_spherical_polygon(&square[..2], DVec3::Z),
+            "two vertices"
+        );
+    }
 
     #[test]
     fn outlines_on_the_sphere_are_the_edges_great_circle_arcs() {

@@ -19,13 +19,13 @@ mod settings;
 pub use run::{BLOCKED, Run};
 pub use settings::{KINDS, Settings};
 
-use run::{BLOCKER, COLORS, LAMP, Mark, Method, SKY};
+use run::{BLOCKER, COLORS, HATCH, LAMP, Mark, Method, SKY};
 
 use super::common::{self, Key, with_legend};
 use super::sampling::{self, SamplingRun};
 use super::{Cx, Lesson, LessonInfo};
 use crate::format::readout;
-use crate::hemisphere::Disc;
+use crate::hemisphere::{Disc, in_spherical_polygon};
 use crate::i18n::{Lang, Tr, method_name};
 
 /// The visibility lesson.
@@ -55,7 +55,7 @@ impl Visibility {
     }
 
     /// The projected hemisphere: the visible part of the lamp (bright, the core's exact
-    /// pieces), its hidden part (dim), the blocker, the sky; the outlines of lamp and
+    /// pieces), its hidden part (dim and hatched), the blocker, the sky; the outlines of lamp and
     /// blocker.
     fn scene_panel(
         ui: &mut egui::Ui,
@@ -73,6 +73,15 @@ impl Visibility {
             }
             for (piece, color) in &run.regions {
                 disc.fill_spherical(&painter, piece, *color);
+            }
+            // The hidden part hatched: in the lamp, in none of its visible pieces.
+            if let Some((lamp, pieces)) = run::hidden_part(&run.regions) {
+                let inside = |d: DVec3| {
+                    in_spherical_polygon(lamp, d)
+                        && !pieces.iter().any(|q| in_spherical_polygon(q, d))
+                };
+                let spacing = (disc.radius / 14.0).max(3.0 * line);
+                disc.hatch(&painter, inside, spacing, Stroke::new(line, HATCH));
             }
         }
         if let Some(r) = &run.lamp {

@@ -21,6 +21,8 @@ pub(super) const BLOCKER: Color32 = Color32::from_rgb(170, 170, 185);
 /// The lamp's hidden part: the lamp colour dimmed, opaque so that it reads the same over
 /// the blocker, the sky and the empty disc.
 const HIDDEN: Color32 = Color32::from_rgb(111, 105, 72);
+/// The hatch over the lamp's hidden part: the blocker's grey, darker.
+pub(super) const HATCH: Color32 = Color32::from_rgb(60, 60, 70);
 pub(super) const SKY: Color32 = Color32::from_rgb(90, 140, 220);
 pub(super) const COLORS: [Color32; 4] = [
     Color32::from_rgb(120, 160, 255),
@@ -178,6 +180,18 @@ pub(super) fn regions(scene: &Scene) -> Vec<(Vec<DVec3>, Color32)> {
     out
 }
 
+/// The lamp's whole polygon and its visible pieces among [`regions`]' output (the lamp is
+/// the region in [`HIDDEN`], the pieces those in [`LAMP`] after it); `None` without one.
+pub(super) fn hidden_part(regions: &[(Vec<DVec3>, Color32)]) -> Option<(&[DVec3], Vec<&[DVec3]>)> {
+    let at = regions.iter().position(|(_, c)| *c == HIDDEN)?;
+    let pieces = regions[at + 1..]
+        .iter()
+        .filter(|(_, c)| *c == LAMP)
+        .map(|(q, _)| q.as_slice())
+        .collect();
+    Some((regions[at].0.as_slice(), pieces))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -194,6 +208,50 @@ mod tests {
                     .atan2(1.0 + a.dot(b) + b.dot(c) + c.dot(a))
             })
             .sum()
+    }
+
+    #[test]
+    fn the_hatched_part_is_where_the_blocker_hides_the_lamp() {
+        // On a (cos θ, φ) grid: a direction in the lamp is hatched (in none of the visible
+        // pieces) exactly when the core's nearest-surface test says the lamp is not hit.
+        for (x, tilt) in [(0.5, 0.0), (0.2, 20.0)] {
+            let s = Settings {
+                blocker_x: x,
+                blocker_tilt_deg: tilt,
+                ..Settings::default()
+            };
+            let scene = s.scene().unwrap();
+            let regions = regions(&scene);
+            let (lamp, pieces) = hidden_part(&regions).expect("the lamp");
+            let prepared = PreparedScene::new(&scene);
+            let (mut in_lamp, mut hidden, mut wrong) = (0, 0, 0);
+            for i in 0..200 {
+                let z = (f64::from(i) + 0.5) / 200.0;
+                let r = (1.0 - z * z).sqrt();
+                for j in 0..800 {
+                    let phi = std::f64::consts::TAU * (f64::from(j) + 0.5) / 800.0;
+                    let w = DVec3::new(r * phi.cos(), r * phi.sin(), z);
+                    if !hemisphere::in_spherical_polygon(lamp, w) {
+                        continue;
+                    }
+                    in_lamp += 1;
+                    let hatched = !pieces
+                        .iter()
+                        .any(|q| hemisphere::in_spherical_polygon(q, w));
+                    let blocked = prepared.nearest_emitter(w) != Some(0);
+                    hidden += usize::from(blocked);
+                    wrong += usize::from(hatched != blocked);
+                }
+            }
+            assert!(
+                hidden > in_lamp / 20,
+                "{x} {tilt}: the blocker hides part ({hidden} of {in_lamp})"
+            );
+            assert!(
+                wrong * 100 <= in_lamp,
+                "{x} {tilt}: {wrong} of {in_lamp} directions hatched wrongly"
+            );
+        }
     }
 
     #[test]
