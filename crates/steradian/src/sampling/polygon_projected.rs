@@ -389,28 +389,13 @@ impl ProjectedPolygon {
                 phi1,
                 wedges: None,
             } => {
-                let target = u[0] * self.e_dirs;
-                let (mut a, mut b) = (*phi0, *phi1);
-                let mut phi = 0.5 * (a + b);
-                for _ in 0..100 {
-                    let (f, lo, hi) = self.marginal(*reference, phi);
-                    let g = f - target;
-                    if g > 0.0 {
-                        b = phi;
-                    } else {
-                        a = phi;
-                    }
-                    let d = 0.5 * (hi - lo);
-                    let mut next = if d > 0.0 { phi - g / d } else { f64::NAN };
-                    if !(next > a && next < b) {
-                        next = 0.5 * (a + b);
-                    }
-                    if (next - phi).abs() <= 1e-15 * (1.0 + phi.abs()) || b - a <= 1e-15 {
-                        phi = next;
-                        break;
-                    }
-                    phi = next;
-                }
+                let phi = wedges::solve_azimuth(
+                    |phi| self.marginal(*reference, phi),
+                    u[0] * self.e_dirs,
+                    (*phi0, *phi1),
+                    0.5 * (*phi0 + *phi1),
+                    100,
+                );
                 let (_, lo, hi) = self.marginal(*reference, phi);
                 let r2 = (lo + u[1] * (hi - lo)).clamp(0.0, 1.0);
                 let (dir, _) = Self::meridian(*reference, phi);

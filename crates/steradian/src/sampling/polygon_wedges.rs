@@ -161,35 +161,13 @@ impl Wedges {
             .min(self.wedges.len() - 1);
         let w = &self.wedges[j];
         let t = target - w.before;
-        let (mut a, mut b) = (w.phi0, w.phi1);
-        let mut phi = if w.mass > 0.0 {
+        let (a, b) = (w.phi0, w.phi1);
+        let start = if w.mass > 0.0 {
             a + (b - a) * (t / w.mass).clamp(0.0, 1.0)
         } else {
             a
         };
-        for _ in 0..64 {
-            let (g, ri, ro) = w.eval(phi);
-            let err = g - t;
-            if err > 0.0 {
-                b = phi;
-            } else {
-                a = phi;
-            }
-            let slope = 0.5 * (ro - ri);
-            let mut next = if slope > 0.0 {
-                phi - err / slope
-            } else {
-                f64::NAN
-            };
-            if !(next > a && next < b) {
-                next = 0.5 * (a + b);
-            }
-            let done = (next - phi).abs() <= 1e-15 * (1.0 + phi.abs()) || b - a <= 1e-15;
-            phi = next;
-            if done {
-                break;
-            }
-        }
+        let phi = solve_azimuth(|phi| w.eval(phi), t, (a, b), start, 64);
         let (_, ri, ro) = w.eval(phi);
         (phi, ri, ro.max(ri))
     }
@@ -208,6 +186,44 @@ impl Wedges {
             ro.max(ri),
         )
     }
+}
+
+/// The azimuth φ in [a, b] where the increasing marginal F reaches `target`, with
+/// `eval(φ) = (F(φ), r_in², r_out²)` and F′ = ½(r_out² − r_in²): Newton's method from
+/// `start` with a bisection safeguard, at most `steps` steps, stopping once a step moves
+/// φ by under 1e-15 (relative) or the bracket is that narrow.
+pub(super) fn solve_azimuth(
+    eval: impl Fn(f64) -> (f64, f64, f64),
+    target: f64,
+    (mut a, mut b): (f64, f64),
+    start: f64,
+    steps: u32,
+) -> f64 {
+    let mut phi = start;
+    for _ in 0..steps {
+        let (f, lo, hi) = eval(phi);
+        let err = f - target;
+        if err > 0.0 {
+            b = phi;
+        } else {
+            a = phi;
+        }
+        let slope = 0.5 * (hi - lo);
+        let mut next = if slope > 0.0 {
+            phi - err / slope
+        } else {
+            f64::NAN
+        };
+        if !(next > a && next < b) {
+            next = 0.5 * (a + b);
+        }
+        let done = (next - phi).abs() <= 1e-15 * (1.0 + phi.abs()) || b - a <= 1e-15;
+        phi = next;
+        if done {
+            break;
+        }
+    }
+    phi
 }
 
 #[cfg(test)]
