@@ -9,6 +9,45 @@ use steradian::geometry::{Disk, Polygon, Rectangle, Shape, Sphere, Triangle};
 
 use crate::i18n::Lang;
 
+/// `shape` moved by `d` (every point plus `d`; orientation and size kept).
+///
+/// # Errors
+/// The core's error when the moved shape is invalid (a non-finite coordinate).
+pub fn translated(shape: &Shape, d: DVec3) -> steradian::Result<Shape> {
+    Ok(match shape {
+        Shape::Triangle(t) => {
+            let [a, b, c] = t.vertices();
+            Shape::Triangle(Triangle::new([a + d, b + d, c + d])?)
+        }
+        Shape::Polygon(p) => {
+            Shape::Polygon(Polygon::new(p.vertices().iter().map(|v| *v + d).collect())?)
+        }
+        Shape::Rectangle(r) => Shape::Rectangle(Rectangle::new(r.corner() + d, r.edges())?),
+        Shape::Disk(k) => Shape::Disk(Disk::new(k.center() + d, k.normal(), k.radius())?),
+        Shape::Sphere(s) => Shape::Sphere(Sphere::new(s.center() + d, s.radius())?),
+    })
+}
+
+/// A row "centre x … y … z …" of drag values for a shape's centre; returns whether the
+/// user changed it.
+pub fn centre_row(ui: &mut egui::Ui, lang: Lang, center: &mut [f64; 3]) -> bool {
+    ui.horizontal(|ui| {
+        ui.label(lang.tr("центр", "centre"));
+        let mut changed = false;
+        for (c, name) in center.iter_mut().zip(["x", "y", "z"]) {
+            changed |= ui
+                .add(
+                    egui::DragValue::new(c)
+                        .speed(0.02)
+                        .prefix(format!("{name} ")),
+                )
+                .changed();
+        }
+        changed
+    })
+    .inner
+}
+
 /// The five emitter shapes of the core.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Kind {
@@ -135,18 +174,7 @@ impl EmitterParams {
                         .changed();
                 }
             });
-        ui.horizontal(|ui| {
-            ui.label(lang.tr("центр", "centre"));
-            for (c, name) in self.center.iter_mut().zip(["x", "y", "z"]) {
-                changed |= ui
-                    .add(
-                        egui::DragValue::new(c)
-                            .speed(0.02)
-                            .prefix(format!("{name} ")),
-                    )
-                    .changed();
-            }
-        });
+        changed |= centre_row(ui, lang, &mut self.center);
         if self.kind != Kind::Sphere {
             changed |= ui
                 .add(
@@ -183,5 +211,43 @@ impl EmitterParams {
                 .changed();
         }
         changed
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_translated_shape_has_every_point_moved_and_the_same_size() {
+        let d = DVec3::new(0.3, -1.2, 0.7);
+        for kind in Kind::ALL {
+            let params = EmitterParams {
+                kind,
+                tilt_deg: 25.0,
+                ..EmitterParams::default()
+            };
+            let shape = params.shape().expect("valid");
+            let moved = translated(&shape, d).expect("valid");
+            let c = DVec3::from_array(params.center) + d;
+            let by_hand = EmitterParams {
+                center: c.to_array(),
+                ..params
+            }
+            .shape()
+            .expect("valid");
+            assert!((moved.area() - shape.area()).abs() < 1e-12, "{kind:?} area");
+            match (moved.polygon_vertices(), by_hand.polygon_vertices()) {
+                (Some(a), Some(b)) => {
+                    for (p, q) in a.iter().zip(&b) {
+                        assert!((*p - *q).length() < 1e-12, "{kind:?} vertex");
+                    }
+                }
+                _ => assert!(
+                    (crate::sphere::anchor(&moved) - c).length() < 1e-12,
+                    "{kind:?} centre"
+                ),
+            }
+        }
     }
 }

@@ -12,7 +12,10 @@ use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::emitter::{EmitterParams, Kind};
 use crate::format::{field, readout};
 use crate::i18n::Tr;
-use crate::sphere::{self, Camera, Fill, SphereScene};
+use crate::sphere::{self, Camera, Fill, Handle, SphereScene};
+
+/// The range of the distance r (slider and drag).
+const DISTANCE: (f64, f64) = (0.2, 10.0);
 
 /// The small-patch lesson's state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -26,6 +29,10 @@ pub struct SmallPatch {
     pub tilt_deg: f64,
     /// The camera.
     pub camera: Camera,
+    /// Where the view drew its drag handle (the square's centre) last frame, screen
+    /// points (not saved; for tests and tools that drive the view).
+    #[serde(skip)]
+    pub handles_on_screen: Vec<egui::Pos2>,
 }
 
 impl Default for SmallPatch {
@@ -35,6 +42,7 @@ impl Default for SmallPatch {
             distance: 2.0,
             tilt_deg: 30.0,
             camera: Camera::default(),
+            handles_on_screen: Vec::new(),
         }
     }
 }
@@ -96,9 +104,11 @@ pub const INFO: LessonInfo = LessonInfo {
     formula: "dω ≈ dA cosθ / r²",
     text: Tr::new(
         "Квадрат площади dA = s² на расстоянии r, повёрнутый на угол θ. Приближение \
-             dA cosθ/r² тем точнее, чем меньше s/r: относительная ошибка убывает как (s/r)².",
+             dA cosθ/r² тем точнее, чем меньше s/r: относительная ошибка убывает как (s/r)². \
+             Маркер в центре квадрата меняет r.",
         "A square of area dA = s² at distance r, tilted by θ. The approximation \
-             dA cosθ/r² improves as s/r shrinks: the relative error falls as (s/r)².",
+             dA cosθ/r² improves as s/r shrinks: the relative error falls as (s/r)². \
+             Drag the square's centre to change r.",
     ),
     steps: &[
         Tr::new("Площадка dA на расстоянии r", "Patch dA at distance r"),
@@ -133,7 +143,23 @@ impl Lesson for SmallPatch {
         } else {
             ui.available_size()
         };
-        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, Some(size));
+        // The square's centre slides along the line of sight: dragged, it sets r.
+        let handles = [Handle {
+            at: DVec3::new(0.0, 0.0, self.distance),
+            color: Color32::from_rgb(250, 230, 120),
+        }];
+        let (resp, proj, moved) = sphere::show_with_handles(
+            ui,
+            &mut self.camera,
+            &scene,
+            (cx.gpu, cx.line),
+            Some(size),
+            &handles,
+        );
+        self.handles_on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
+        if let Some(m) = moved {
+            self.distance = m.to.z.clamp(DISTANCE.0, DISTANCE.1);
+        }
         let painter = ui.painter_at(resp.rect);
         if let Some(shape) = &shape {
             let out = sphere::outline(shape, DVec3::ZERO, 4);
@@ -234,7 +260,7 @@ impl Lesson for SmallPatch {
                 .text("s"),
         );
         ui.add(
-            egui::Slider::new(&mut self.distance, 0.2..=10.0)
+            egui::Slider::new(&mut self.distance, DISTANCE.0..=DISTANCE.1)
                 .logarithmic(true)
                 .text("r"),
         );

@@ -13,7 +13,7 @@ use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::emitter::EmitterParams;
 use crate::format::readout;
 use crate::i18n::Tr;
-use crate::sphere::{self, Camera, Fill, SphereScene};
+use crate::sphere::{self, Camera, Fill, Handle, SphereScene};
 
 /// The solid-angle lesson's state.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -39,6 +39,10 @@ pub struct SolidAngle {
     /// A shape taken from a preset (used until the controls are touched).
     #[serde(skip)]
     pub preset: Option<Shape>,
+    /// Where the view drew its drag handles last frame (the body's centre, then P), in
+    /// screen points (not saved; for tests and tools that drive the view).
+    #[serde(skip)]
+    pub handles_on_screen: Vec<egui::Pos2>,
 }
 
 impl Default for SolidAngle {
@@ -52,6 +56,7 @@ impl Default for SolidAngle {
             show_horizon: false,
             points_cache: None,
             preset: None,
+            handles_on_screen: Vec::new(),
         }
     }
 }
@@ -65,6 +70,18 @@ impl SolidAngle {
         match &self.preset {
             Some(s) => Ok(s.clone()),
             None => self.emitter.shape(),
+        }
+    }
+
+    /// Moves the body by `d` (the preset's shape, or the controls' centre).
+    pub fn move_body(&mut self, d: DVec3) {
+        if let Some(s) = &self.preset {
+            if let Ok(moved) = crate::emitter::translated(s, d) {
+                self.preset = Some(moved);
+            }
+        } else {
+            let c = DVec3::from_array(self.emitter.center) + d;
+            self.emitter.center = c.to_array();
         }
     }
 
@@ -86,10 +103,11 @@ pub const INFO: LessonInfo = LessonInfo {
     text: Tr::new(
         "Телесный угол, под которым тело видно из точки P, — площадь его радиальной \
              проекции на единичную сферу с центром в P. На сфере радиуса r площадь проекции \
-             S растёт как r², а ω = S/r² не меняется.",
+             S растёт как r², а ω = S/r² не меняется. Тело и точку P можно перетаскивать \
+             за их маркеры.",
         "The solid angle a body subtends at P is the area of its radial projection onto \
              the unit sphere centred at P. On a sphere of radius r the projected area S grows \
-             as r², while ω = S/r² stays the same.",
+             as r², while ω = S/r² stays the same. Drag the body or P by its handle.",
     ),
     steps: &[
         Tr::new("Тело и точка P", "The body and point P"),
@@ -161,7 +179,34 @@ impl Lesson for SolidAngle {
             points: points.clone(),
             ..SphereScene::default()
         };
-        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
+        // Drag handles: the body's centre and P.
+        let mut handles = Vec::with_capacity(2);
+        if let Some(s) = &shape {
+            handles.push(Handle {
+                at: sphere::anchor(s),
+                color: Color32::from_rgb(250, 230, 120),
+            });
+        }
+        handles.push(Handle {
+            at: p,
+            color: ui.visuals().text_color(),
+        });
+        let (resp, proj, moved) = sphere::show_with_handles(
+            ui,
+            &mut self.camera,
+            &scene,
+            (cx.gpu, cx.line),
+            None,
+            &handles,
+        );
+        self.handles_on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
+        if let Some(m) = moved {
+            if m.index + 1 == handles.len() {
+                self.p = m.to.to_array();
+            } else {
+                self.move_body(m.to - handles[m.index].at);
+            }
+        }
         let painter = ui.painter_at(resp.rect);
         if let Some(shape) = &shape {
             let out = sphere::outline(shape, p, 48);

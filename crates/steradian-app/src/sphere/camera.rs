@@ -48,15 +48,16 @@ impl Default for Camera {
 }
 
 impl Camera {
-    /// Applies the drag (rotate), scroll / pinch (zoom) and double-click (reset) of a response.
-    pub fn handle(&mut self, ui: &egui::Ui, response: &egui::Response) {
+    /// Applies the drag (rotate, unless `rotate` is false: a drag handle is held), scroll /
+    /// pinch (zoom) and double-click (reset) of a response.
+    pub fn handle(&mut self, ui: &egui::Ui, response: &egui::Response, rotate: bool) {
         if response.double_clicked() {
             let ortho = self.orthographic;
             *self = Self::default();
             self.orthographic = ortho;
             return;
         }
-        if response.dragged() {
+        if rotate && response.dragged() {
             let d = response.drag_delta();
             self.yaw -= f64::from(d.x) * 0.01;
             self.pitch = (self.pitch + f64::from(d.y) * 0.01).clamp(-1.5, 1.5);
@@ -192,6 +193,22 @@ impl Projector {
             c.x + (x as f32) * self.rect.width() * 0.5,
             c.y - (y as f32) * self.rect.height() * 0.5,
         ))
+    }
+
+    /// The ray through the screen point `pos`: its origin (the eye, or the point on the
+    /// image plane for an orthographic view) and its direction (not normalised; its
+    /// component along the view direction is 1). The inverse of [`Projector::project`].
+    #[must_use]
+    pub fn ray(&self, pos: egui::Pos2) -> (DVec3, DVec3) {
+        let c = self.rect.center();
+        let x = f64::from(2.0 * (pos.x - c.x) / self.rect.width().max(1.0));
+        let y = f64::from(-2.0 * (pos.y - c.y) / self.rect.height().max(1.0));
+        let side = x * self.half_w * self.right + y * self.half_h * self.up;
+        if self.perspective {
+            (self.eye, self.fwd + side)
+        } else {
+            (self.eye + side, self.fwd)
+        }
     }
 
     /// Draws a world-space segment.

@@ -16,10 +16,12 @@ use steradian::geometry::Shape;
 
 mod camera;
 mod gpu;
+mod handles;
 mod overlay;
 
 pub use camera::{Camera, Projector};
 pub use gpu::install;
+pub use handles::{Handle, Moved, PICK_RADIUS, drag_to, pick};
 pub use overlay::{anchor, demo_points, demo_points_id, draw_rays, outline};
 
 /// Most vertices of a polygon the shader takes (the length of its uniform array); a
@@ -139,12 +141,67 @@ pub fn show(
     gpu: bool,
     size: Option<egui::Vec2>,
 ) -> (egui::Response, Projector) {
+    let (response, proj, _) = show_with_handles(ui, camera, scene, (gpu, 1.0), size, &[]);
+    (response, proj)
+}
+
+/// [`show`] with drag handles: a drag that starts within [`PICK_RADIUS`] of a handle moves
+/// that handle (parallel to the screen, under the pointer) instead of turning the camera,
+/// and the camera keeps its target and framing until it is let go. Returns the handle
+/// moved this frame, if any; the caller moves what the handle stands for. `gpu_line` is
+/// whether the GPU renderer is there and the figure's line-width factor.
+pub fn show_with_handles(
+    ui: &mut egui::Ui,
+    camera: &mut Camera,
+    scene: &SphereScene,
+    (gpu, line): (bool, f32),
+    size: Option<egui::Vec2>,
+    handles: &[Handle],
+) -> (egui::Response, Projector, Option<Moved>) {
     let size = size.unwrap_or_else(|| ui.available_size());
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
-    camera.handle(ui, &response);
-    let target = scene.focus.unwrap_or(scene.center);
-    camera.frame(bound(scene, target), f64::from(rect.aspect_ratio()));
+    let held_id = response.id.with("held_handle");
+    let mut held: Option<handles::Held> = ui.data(|d| d.get_temp(held_id));
+    if response.drag_started() {
+        let target = scene.focus.unwrap_or(scene.center);
+        let before = Projector::new(camera, target, rect);
+        let origin = ui.input(|i| i.pointer.press_origin());
+        held = origin.and_then(|o| {
+            let index = pick(&before, handles, o)?;
+            Some(handles::Held {
+                index,
+                target,
+                fit: camera.fit,
+                grab: before.project(handles[index].at)? - o,
+            })
+        });
+    } else if !response.dragged() {
+        held = None;
+    }
+    held = held.filter(|h| h.index < handles.len());
+    ui.data_mut(|d| match held {
+        Some(h) => {
+            d.insert_temp(held_id, h);
+        }
+        None => {
+            d.remove::<handles::Held>(held_id);
+        }
+    });
+    camera.handle(ui, &response, held.is_none());
+    let target = if let Some(h) = held {
+        camera.fit = h.fit;
+        h.target
+    } else {
+        let target = scene.focus.unwrap_or(scene.center);
+        camera.frame(bound(scene, target), f64::from(rect.aspect_ratio()));
+        target
+    };
     let proj = Projector::new(camera, target, rect);
+    let moved = held.and_then(|h| {
+        let pos = response.interact_pointer_pos()?;
+        let to = drag_to(&proj, handles[h.index].at, pos + h.grab)?;
+        Some(Moved { index: h.index, to })
+    });
     if gpu {
         let ppp = ui.ctx().pixels_per_point();
         let cb = gpu::Callback {
@@ -174,7 +231,17 @@ pub fn show(
             ui.visuals().warn_fg_color,
         );
     }
-    (response, proj)
+    if !handles.is_empty() {
+        let hover = response.hover_pos().and_then(|p| pick(&proj, handles, p));
+        let hot = held.map(|h| h.index).or(hover);
+        if held.is_some() {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
+        } else if hover.is_some() {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
+        }
+        handles::draw(&ui.painter_at(rect), &proj, handles, hot, line);
+    }
+    (response, proj, moved)
 }
 
 /// The radius of a ball around `target` that holds what the view draws: the sphere

@@ -19,7 +19,7 @@ use super::{Cx, Lesson, LessonInfo};
 use crate::format::{number, readout};
 use crate::hemisphere;
 use crate::i18n::Tr;
-use crate::sphere::{self, Camera, Fill, SphereScene};
+use crate::sphere::{self, Camera, Fill, Handle, SphereScene};
 
 /// A run in progress: the tracer, the estimate so far and what is drawn of it.
 pub struct Run {
@@ -43,6 +43,9 @@ pub struct Irradiance {
     pub settings: Settings,
     /// The camera.
     pub camera: Camera,
+    /// Where the view drew its drag handle (the lamp's centre) last frame, screen points
+    /// (for tests and tools that drive the view).
+    pub handles_on_screen: Vec<egui::Pos2>,
     run: SamplingRun<Settings, steradian::Result<Run>>,
 }
 
@@ -56,6 +59,7 @@ impl Default for Irradiance {
                 distance: 7.0,
                 ..Camera::default()
             },
+            handles_on_screen: Vec::new(),
             run: SamplingRun::new(Run::new),
         }
     }
@@ -134,10 +138,12 @@ pub const INFO: LessonInfo = LessonInfo {
     text: Tr::new(
         "Точка p с нормалью n принимает свет со всей полусферы направлений. Монте-Карло \
              берёт направления ω_k с плотностью pdf и усредняет L cosθ / pdf: каждое \
-             направление окрашено по своему вкладу. Среднее сходится к точному E.",
+             направление окрашено по своему вкладу. Среднее сходится к точному E. Источник \
+             можно перетаскивать за его маркер.",
         "A point p with normal n receives light from the whole hemisphere of directions. \
              Monte Carlo takes directions ω_k with density pdf and averages L cosθ / pdf: each \
-             direction is coloured by its contribution. The mean converges to the exact E.",
+             direction is coloured by its contribution. The mean converges to the exact E. Drag \
+             the emitter by its handle.",
     ),
     steps: &[
         Tr::new("Приёмник p и нормаль n", "Receiver p and normal n"),
@@ -190,7 +196,26 @@ impl Lesson for Irradiance {
         } else {
             ui.available_size()
         };
-        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, Some(size));
+        let handles: Vec<Handle> = match &scene.shape {
+            Some(s) if self.settings.light_draggable() => vec![Handle {
+                at: sphere::anchor(s),
+                color: Color32::from_rgb(250, 230, 120),
+            }],
+            _ => Vec::new(),
+        };
+        let (resp, proj, moved) = sphere::show_with_handles(
+            ui,
+            &mut self.camera,
+            &scene,
+            (cx.gpu, cx.line),
+            Some(size),
+            &handles,
+        );
+        self.handles_on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
+        if let Some(m) = moved {
+            let o = DVec3::from_array(self.settings.light_offset) + m.to - handles[m.index].at;
+            self.settings.light_offset = o.to_array();
+        }
         let painter = ui.painter_at(resp.rect);
         let text = ui.visuals().text_color();
         proj.line(
@@ -352,6 +377,16 @@ fn scene_controls(ui: &mut egui::Ui, s: &mut Settings, lang: crate::i18n::Lang) 
             egui::Slider::new(&mut s.light_radiance, 0.0..=5.0)
                 .text(lang.tr("L источника", "L of the emitter")),
         );
+        // The centre: typed here or dragged by its handle in the view.
+        if let Some(p) = s.light_params() {
+            let mut c = p.center;
+            let typed = crate::emitter::centre_row(ui, lang, &mut c);
+            if typed {
+                let o = DVec3::from_array(s.light_offset) + DVec3::from_array(c)
+                    - DVec3::from_array(p.center);
+                s.light_offset = o.to_array();
+            }
+        }
     }
     ui.checkbox(&mut s.sky, lang.tr("небо", "sky"));
     if s.sky {

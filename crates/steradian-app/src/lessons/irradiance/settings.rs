@@ -89,6 +89,9 @@ pub struct Settings {
     pub light: Light,
     /// The emitter's radiance (W m⁻² sr⁻¹).
     pub light_radiance: f64,
+    /// How far the emitter is moved from its place (dragged in the view or typed), world
+    /// units.
+    pub light_offset: [f64; 3],
     /// Index into [`ESTIMATORS`].
     pub estimator: usize,
     /// Index into [`sampling::POINTS`].
@@ -115,6 +118,7 @@ impl Default for Settings {
             sky_cos: false,
             light: Light::Rectangle,
             light_radiance: 1.0,
+            light_offset: [0.0; 3],
             estimator: 1,
             points: 0,
             seed: 1,
@@ -148,8 +152,25 @@ impl Settings {
                 Err(_) => (DVec3::ZERO, DVec3::Z, None),
             };
         }
-        let shape = self.light.params().and_then(|p| p.shape().ok());
+        let shape = self.light_params().and_then(|p| p.shape().ok());
         (DVec3::ZERO, self.normal(), shape)
+    }
+
+    /// The controls' emitter where it is: its placement moved by [`Settings::light_offset`]
+    /// (`None`: no emitter).
+    #[must_use]
+    pub fn light_params(&self) -> Option<EmitterParams> {
+        self.light.params().map(|p| EmitterParams {
+            center: (DVec3::from_array(p.center) + DVec3::from_array(self.light_offset)).to_array(),
+            ..p
+        })
+    }
+
+    /// Whether the emitter can be dragged: the controls' scene (not a menu scene) with an
+    /// emitter.
+    #[must_use]
+    pub fn light_draggable(&self) -> bool {
+        self.scene_toml.is_none() && self.light != Light::None
     }
 
     /// The estimator chosen.
@@ -183,7 +204,7 @@ impl Settings {
         } else {
             None
         };
-        let emitters = match self.light.params() {
+        let emitters = match self.light_params() {
             Some(p) => vec![Emitter::new(p.shape()?, self.light_radiance, true)?],
             None => Vec::new(),
         };
