@@ -10,12 +10,13 @@ use steradian::estimate::study::{Spec, converge_job};
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 
-const BATCHED: [EstimatorKind; 5] = [
+const BATCHED: [EstimatorKind; 6] = [
     EstimatorKind::UniformHemisphere,
     EstimatorKind::CosineHemisphere,
     EstimatorKind::Area,
     EstimatorKind::AreaNoVisibility,
     EstimatorKind::SolidAngle,
+    EstimatorKind::SphericalTriangleArvo,
 ];
 
 /// Whether `kind` has a batched kernel for scene `name`: solid-angle sampling is batched
@@ -96,6 +97,41 @@ fn scenes() -> Vec<(&'static str, Scene, f64)> {
     ]
 }
 
+/// Arvo's map loses digits where u₀ starts a fan triangle (q → 1, √(1 − q²) cancels), so
+/// the batched and scalar forms, whose sin/cos differ by an ulp, can differ there by more
+/// than 1e-13. Then both are measured against the stable map of the same fan (the same
+/// directions in exact arithmetic, without the cancellation: `SolidAnglePolygon::sample`):
+/// the batched value must be within 1e-13 of it, or no farther than 4× the scalar's own
+/// distance from it. Both must agree on which emitters are hidden (0 or not).
+fn arvo_as_accurate(scene: &Scene, u: &[[f64; 2]], batch: f64, scalar: f64) -> bool {
+    use steradian::geometry::Polygon;
+    use steradian::sampling::polygon::SolidAnglePolygon;
+    if (batch == 0.0) != (scalar == 0.0) {
+        return false;
+    }
+    let p = scene.receiver().point();
+    let n = scene.receiver().normal();
+    let stable: f64 = scene
+        .emitters()
+        .iter()
+        .zip(u)
+        .map(|(e, ui)| {
+            let poly = Polygon::new(e.shape().polygon_vertices().unwrap()).unwrap();
+            SolidAnglePolygon::new(p, &poly).map_or(0.0, |s| {
+                e.radiance() * s.solid_angle() * n.dot(s.sample(*ui).dir).max(0.0)
+            })
+        })
+        .sum();
+    // Visibility is not in `stable`: it applies where nothing can hide a lamp (no
+    // blockers; the tilted scene's two lamps do not overlap seen from P), or to one lamp
+    // that both paths found unhidden.
+    if !(scene.occluders().is_empty() || scene.emitters().len() == 1) {
+        return false;
+    }
+    let (eb, es) = ((batch - stable).abs(), (scalar - stable).abs());
+    eb <= 1e-13 * stable.abs().max(1.0) || eb <= 4.0 * es
+}
+
 #[test]
 fn batched_kernels_are_the_scalar_estimator_sample_by_sample() {
     let n = 1 << 14;
@@ -128,7 +164,10 @@ fn batched_kernels_are_the_scalar_estimator_sample_by_sample() {
                     scalar_zero += 1;
                     0.0
                 });
-                if (o - want).abs() > 1e-13 * want.abs().max(1.0) {
+                if (o - want).abs() > 1e-13 * want.abs().max(1.0)
+                    && !(kind == EstimatorKind::SphericalTriangleArvo
+                        && arvo_as_accurate(&scene, &u, *o, want))
+                {
                     differ += 1;
                 }
             }
@@ -148,6 +187,7 @@ fn the_batched_path_is_unbiased_through_the_engine() {
             EstimatorKind::CosineHemisphere,
             EstimatorKind::Area,
             EstimatorKind::SolidAngle,
+            EstimatorKind::SphericalTriangleArvo,
         ] {
             for seed in [1, 2] {
                 let spec = Spec {

@@ -187,6 +187,13 @@ impl SolidAnglePolygon {
         }
     }
 
+    /// The fan's spherical triangles and the CDF over their solid angles that picks one
+    /// (for the batched kernels).
+    #[must_use]
+    pub(crate) fn pieces(&self) -> (&[SphericalTriangle], &[f64]) {
+        (&self.triangles, &self.cdf)
+    }
+
     /// Uniform direction as [`SolidAnglePolygon::sample`] but with Arvo's 1995 map in
     /// the chosen triangle (the `spherical-triangle-arvo` estimator); pdf = 1/Ω.
     ///

@@ -322,6 +322,27 @@ impl SphericalTriangle {
         }
     }
 
+    /// The constants of Arvo's map for the batched kernel (`estimate::batch::arvo`):
+    /// the unit vertices A, B (in the map's order), C⊥, and α, cos α, sin α, cos c = A·B
+    /// and Girard's area; `None` below [`SMALL_SOLID_ANGLE`], where the sampler draws
+    /// area points instead.
+    #[must_use]
+    pub(crate) fn arvo_constants(&self) -> Option<([DVec3; 3], [f64; 5])> {
+        if self.small.is_some() {
+            return None;
+        }
+        Some((
+            [self.a, self.b, self.c_perp],
+            [
+                self.alpha,
+                self.cos_alpha,
+                self.sin_alpha,
+                self.cos_c,
+                self.arvo_area,
+            ],
+        ))
+    }
+
     /// Whether the unit direction lies in the spherical triangle (within 1e-12).
     ///
     /// ```

@@ -27,6 +27,7 @@
 //! blockers), the estimator keeps the scalar robust path.
 
 pub mod area;
+pub mod arvo;
 pub mod hemisphere;
 pub mod rectangle;
 pub mod trig;
@@ -38,6 +39,8 @@ pub enum LightBlock {
     Area(area::AreaBlock),
     /// Solid-angle sampling of rectangles (Ureña et al. 2013).
     Rectangles(rectangle::RectangleBlock),
+    /// Arvo's (1995) map over the fans of triangles of polygon emitters.
+    Arvo(EmitterBlock<arvo::ArvoLanes>),
 }
 
 impl LightBlock {
@@ -47,11 +50,59 @@ impl LightBlock {
         match self {
             Self::Area(a) => a.sample_block(pts, out),
             Self::Rectangles(r) => r.sample_block(pts, out),
+            Self::Arvo(a) => a.sample_block(pts, out),
         }
     }
 }
 
-use crate::estimate::prepared::HitTest;
+/// One emitter's batched kernel: four samples' contributions from their points.
+pub trait EmitterLanes {
+    /// f/p of four samples with 2-D points `u` (0 where the sample sends no light).
+    fn lanes(&self, u: &[[f64; 2]; 4]) -> [f64; 4];
+}
+
+/// A direction estimator of a scene batched emitter by emitter: one kernel `L` per
+/// emitter that can send light to P, each reading its own dimension of points; the
+/// contributions of a sample are summed over the emitters. No sample has a zero pdf.
+#[derive(Debug, Clone)]
+pub struct EmitterBlock<L> {
+    dims: usize,
+    emitters: Vec<(usize, L)>,
+}
+
+impl<L: EmitterLanes> EmitterBlock<L> {
+    /// The block of `emitters` (each with the dimension of points it reads) for a
+    /// sample of `dims` dimensions.
+    #[must_use]
+    pub fn new(dims: usize, emitters: Vec<(usize, L)>) -> Self {
+        Self { dims, emitters }
+    }
+
+    /// Writes the contributions of `out.len()` samples from points `pts` laid out
+    /// dimension-major (`pts[d * out.len() + k]`); returns 0 (no zero-pdf sample).
+    pub fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
+        let len = out.len();
+        debug_assert!(pts.len() >= self.dims * len, "points for every dimension");
+        let mut k = 0;
+        while k < len {
+            let n = (len - k).min(4);
+            let mut sum = [0.0; 4];
+            for (d, e) in &self.emitters {
+                let col = &pts[d * len + k..d * len + k + n];
+                let u: [[f64; 2]; 4] = std::array::from_fn(|j| col[j.min(n - 1)]);
+                let v = e.lanes(&u);
+                for j in 0..4 {
+                    sum[j] += v[j];
+                }
+            }
+            out[k..k + n].copy_from_slice(&sum[..n]);
+            k += n;
+        }
+        0
+    }
+}
+
+use crate::estimate::prepared::{HitTest, PreparedEmitter};
 use crate::sampling::Frame;
 use glam::DVec3;
 
@@ -85,6 +136,23 @@ impl LocalPolygon {
             }),
             _ => None,
         }
+    }
+
+    /// The ray tests of emitter `e` and of the shapes that can hide it, in world
+    /// coordinates; `None` when one of them is not a polygon.
+    #[must_use]
+    pub fn world_tests(e: &PreparedEmitter) -> Option<(Self, Vec<Self>)> {
+        let identity = Frame {
+            t: DVec3::X,
+            b: DVec3::Y,
+            n: DVec3::Z,
+        };
+        let blockers = e
+            .blockers
+            .iter()
+            .map(|b| Self::new(b, &identity))
+            .collect::<Option<Vec<_>>>()?;
+        Some((Self::new(&e.hit, &identity)?, blockers))
     }
 
     /// Whether each lane's direction meets the polygon (all edge tests ≥ 0).
@@ -122,6 +190,30 @@ impl LocalPolygon {
     pub fn facing(&self) -> (f64, DVec3) {
         let s = if self.height > 0.0 { 1.0 } else { -1.0 };
         (self.height.abs(), s * self.normal)
+    }
+}
+
+/// Zeroes the lanes of `v` whose direction `d` meets one of the `blockers` nearer than
+/// the `emitter`'s plane (all in the same frame as `d`, any positive length of `d`).
+#[inline]
+pub fn hide_blocked(
+    v: &mut [f64; 4],
+    d: &Lanes3,
+    emitter: &LocalPolygon,
+    blockers: &[LocalPolygon],
+) {
+    if blockers.is_empty() {
+        return;
+    }
+    let t = emitter.depth(d);
+    for b in blockers {
+        let inside = b.inside(d);
+        let tb = b.depth(d);
+        for j in 0..4 {
+            if inside[j] && tb[j] < t[j] {
+                v[j] = 0.0;
+            }
+        }
     }
 }
 

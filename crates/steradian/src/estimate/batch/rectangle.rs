@@ -11,7 +11,6 @@
 //! sample where d is in its pyramid and its plane is nearer than the emitter's along d.
 use super::{Lanes3, LocalPolygon};
 use crate::estimate::prepared::PreparedEmitter;
-use crate::sampling::Frame;
 use crate::sampling::spherical_rectangle::SphericalRectangle;
 use glam::DVec3;
 use std::f64::consts::TAU;
@@ -40,22 +39,13 @@ impl RectangleLanes {
         if !(c[4].abs() > 1e-8 * extent) {
             return None;
         }
-        let identity = Frame {
-            t: DVec3::X,
-            b: DVec3::Y,
-            n: DVec3::Z,
-        };
-        let blockers = e
-            .blockers
-            .iter()
-            .map(|b| LocalPolygon::new(b, &identity))
-            .collect::<Option<Vec<_>>>()?;
+        let (emitter, blockers) = LocalPolygon::world_tests(e)?;
         Some(Self {
             n_local: DVec3::new(n.dot(frame[0]), n.dot(frame[1]), n.dot(frame[2])),
             frame,
             c,
             weight: e.emitter.radiance() * c[8],
-            emitter: LocalPolygon::new(&e.hit, &identity)?,
+            emitter,
             blockers,
         })
     }
@@ -66,41 +56,41 @@ impl RectangleLanes {
     pub fn lanes(&self, u: &[[f64; 2]; 4]) -> [f64; 4] {
         let [x0, x1, y0, y1, z0, b0, b1, k, omega] = self.c;
         let z0sq = z0 * z0;
-        let mut xl = [0.0; 4];
-        let mut yl = [0.0; 4];
+        // One step for all four lanes at a time (component arrays and selects, no
+        // branch per lane), so that the steps vectorise.
+        let (mut sa, mut ca) = ([0.0; 4], [0.0; 4]);
         for j in 0..4 {
-            let au = u[j][0] * omega - k;
-            let t = au * (1.0 / TAU);
-            let (sa, ca) = super::trig::sin_cos_turns(t - t.floor());
-            let fu = (ca * b0 - b1) / sa;
+            let turns = super::trig::fraction((u[j][0] * omega - k) * (1.0 / TAU));
+            (sa[j], ca[j]) = super::trig::sin_cos_turns(turns);
+        }
+        let (mut cu, mut xl, mut dd2, mut yl) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+        for j in 0..4 {
+            let fu = (ca[j] * b0 - b1) / sa[j];
             // √(f_u² + b₀²) without hypot, as the scalar sampler (f_u finite or caught).
             #[allow(clippy::imprecise_flops)]
-            let cu = (1.0 / (fu * fu + b0 * b0).sqrt()).copysign(fu);
-            let cu = if cu.is_finite() {
-                cu.clamp(-1.0 + 1e-16, 1.0 - 1e-16)
+            let c = (1.0 / (fu * fu + b0 * b0).sqrt()).copysign(fu);
+            cu[j] = if c.is_finite() {
+                c.clamp(-1.0 + 1e-16, 1.0 - 1e-16)
             } else {
                 0.0
             };
-            let xu = (-(cu * z0) / (1.0 - cu * cu).max(0.0).sqrt()).clamp(x0, x1);
-            let dd2 = xu * xu + z0sq;
-            let h0 = if y0 == 0.0 {
-                0.0
-            } else {
-                y0 / (dd2 + y0 * y0).sqrt()
-            };
-            let h1 = if y1 == 0.0 {
-                0.0
-            } else {
-                y1 / (dd2 + y1 * y1).sqrt()
-            };
+        }
+        for j in 0..4 {
+            // (max/min for the bounds read at run time: `clamp`'s check of them keeps
+            // the lanes apart.)
+            xl[j] = (-(cu[j] * z0) / (1.0 - cu[j] * cu[j]).max(0.0).sqrt())
+                .max(x0)
+                .min(x1);
+            dd2[j] = xl[j] * xl[j] + z0sq;
+        }
+        for j in 0..4 {
+            // h = y/√(d² + y²): 0 at y = 0 (d² ≥ z₀² > 0, so never 0/0).
+            let h0 = y0 / (dd2[j] + y0 * y0).sqrt();
+            let h1 = y1 / (dd2[j] + y1 * y1).sqrt();
             let hv = h0 + u[j][1] * (h1 - h0);
-            let yv = if hv * hv < 1.0 {
-                (hv * dd2.sqrt() / ((1.0 - hv) * (1.0 + hv)).sqrt()).clamp(y0, y1)
-            } else {
-                y1
-            };
-            xl[j] = xu;
-            yl[j] = yv;
+            // h_v √d² / √(1 − h_v²) as one square root of the quotient.
+            let y = hv * (dd2[j] / ((1.0 - hv) * (1.0 + hv))).sqrt();
+            yl[j] = if hv * hv < 1.0 { y.max(y0).min(y1) } else { y1 };
         }
         let n = self.n_local;
         let mut v = [0.0; 4];
@@ -122,57 +112,18 @@ impl RectangleLanes {
                 d[1][j] = xl[j] * fx.y + yl[j] * fy.y + z0 * fz.y;
                 d[2][j] = xl[j] * fx.z + yl[j] * fy.z + z0 * fz.z;
             }
-            let t = self.emitter.depth(&d);
-            for b in &self.blockers {
-                let inside = b.inside(&d);
-                let tb = b.depth(&d);
-                for j in 0..4 {
-                    if inside[j] && tb[j] < t[j] {
-                        v[j] = 0.0;
-                    }
-                }
-            }
+            super::hide_blocked(&mut v, &d, &self.emitter, &self.blockers);
         }
         v
     }
 }
 
+impl super::EmitterLanes for RectangleLanes {
+    fn lanes(&self, u: &[[f64; 2]; 4]) -> [f64; 4] {
+        Self::lanes(self, u)
+    }
+}
+
 /// The solid-angle estimator of a scene of rectangles, batched: one [`RectangleLanes`]
 /// per emitter that can send light to P, each reading its own dimension of points.
-#[derive(Debug, Clone)]
-pub struct RectangleBlock {
-    dims: usize,
-    emitters: Vec<(usize, RectangleLanes)>,
-}
-
-impl RectangleBlock {
-    /// The block of `emitters` (each with the dimension of points it reads) for a
-    /// sample of `dims` dimensions.
-    #[must_use]
-    pub fn new(dims: usize, emitters: Vec<(usize, RectangleLanes)>) -> Self {
-        Self { dims, emitters }
-    }
-
-    /// Writes the contributions of `out.len()` samples from points `pts` laid out
-    /// dimension-major (`pts[d * out.len() + k]`); no sample has a zero pdf (1/Ω > 0).
-    pub fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
-        let len = out.len();
-        debug_assert!(pts.len() >= self.dims * len, "points for every dimension");
-        let mut k = 0;
-        while k < len {
-            let n = (len - k).min(4);
-            let mut sum = [0.0; 4];
-            for (d, e) in &self.emitters {
-                let col = &pts[d * len + k..d * len + k + n];
-                let u: [[f64; 2]; 4] = std::array::from_fn(|j| col[j.min(n - 1)]);
-                let v = e.lanes(&u);
-                for j in 0..4 {
-                    sum[j] += v[j];
-                }
-            }
-            out[k..k + n].copy_from_slice(&sum[..n]);
-            k += n;
-        }
-        0
-    }
-}
+pub type RectangleBlock = super::EmitterBlock<RectangleLanes>;

@@ -58,6 +58,18 @@ pub fn sin_cos_turns(u: f64) -> (f64, f64) {
     (sin_sign * a, cos_sign * b)
 }
 
+/// The fractional part t − ⌊t⌋ ∈ [0, 1] of a turn count |t| < 2³¹ (1 only where t lies
+/// within rounding below an integer, as for t − ⌊t⌋ itself), by an integer truncation
+/// and one select (four lanes convert together, where `floor` is a library
+/// call per lane on baseline x86-64).
+#[must_use]
+#[inline]
+pub fn fraction(t: f64) -> f64 {
+    #[allow(clippy::cast_possible_truncation)]
+    let f = t - f64::from(t as i32);
+    if f < 0.0 { f + 1.0 } else { f }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -66,6 +78,17 @@ mod tests {
     /// Distance in units of 2⁻⁵³ (half an ulp of 1) between two values of size ≤ 1.
     fn err(a: f64, b: f64) -> f64 {
         (a - b).abs() * (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn the_fraction_of_a_turn_is_t_minus_its_floor() {
+        for t in [
+            0.0, 0.25, 0.999_999, 1.0, 1.5, 3.75, -0.25, -1.0, -1.5, -7.125, 1e-300, -1e-300,
+        ] {
+            let f = fraction(t);
+            assert!((0.0..=1.0).contains(&f), "{t}: {f} in [0, 1]");
+            assert_eq!(f.to_bits(), (t - t.floor()).to_bits(), "{t}");
+        }
     }
 
     #[test]

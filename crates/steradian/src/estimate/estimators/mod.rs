@@ -29,8 +29,10 @@ pub use quadrature::build_quadrature;
 
 use super::batch::LightBlock;
 use super::batch::area::AreaBlock;
+use super::batch::arvo::ArvoLanes;
 use super::batch::hemisphere::{HemisphereBlock, HemisphereWarp};
 use super::batch::rectangle::{RectangleBlock, RectangleLanes};
+use super::batch::{EmitterBlock, EmitterLanes};
 use super::prepared::PreparedScene;
 use super::runs::SampleEstimator;
 use crate::error::{Error, Result};
@@ -178,9 +180,11 @@ fn build(kind: EstimatorKind, scene: &Scene) -> Result<Built> {
             l.batch = rectangle_block(&l).map(LightBlock::Rectangles);
             Built::Light(l)
         }),
-        EstimatorKind::SphericalTriangleArvo => {
-            light(&|e| solid_angle_sampler(p, e.shape(), true)).map(Built::Light)
-        }
+        EstimatorKind::SphericalTriangleArvo => light(&|e| solid_angle_sampler(p, e.shape(), true))
+            .map(|mut l| {
+                l.batch = arvo_block(&l).map(LightBlock::Arvo);
+                Built::Light(l)
+            }),
         EstimatorKind::ProjectedSolidAngle => light(&|e| {
             projected_sampler(&receiver, e.shape()).map(|s| s.unwrap_or(LightSampler::Nothing))
         })
@@ -192,13 +196,16 @@ fn build(kind: EstimatorKind, scene: &Scene) -> Result<Built> {
     }
 }
 
-/// The batched solid-angle kernel of `l` when every emitter that sends light to P is a
-/// rectangle sampled by Ureña's map, with no sky (`None` otherwise: the scalar path).
-fn rectangle_block(l: &LightEstimator) -> Option<RectangleBlock> {
+/// A batched direction kernel of `l` (`batch::EmitterBlock`) when every emitter that sends
+/// light to P has a sampler `lanes` makes a kernel of, and there is no sky (`None`
+/// otherwise: the scalar path).
+fn emitter_block<L: EmitterLanes>(
+    l: &LightEstimator,
+    lanes: impl Fn(&DirectionSampler, &SampledEmitter) -> Option<L>,
+) -> Option<EmitterBlock<L>> {
     if !matches!(l.sky, SkySampler::None) {
         return None;
     }
-    let n = l.receiver.normal();
     let mut parts = Vec::new();
     for (d, e) in l.emitters.iter().enumerate() {
         if !e.emitter.faces_p {
@@ -206,14 +213,37 @@ fn rectangle_block(l: &LightEstimator) -> Option<RectangleBlock> {
         }
         match &e.sampler {
             LightSampler::Direction {
-                sampler: DirectionSampler::Rectangle(r),
+                sampler,
                 test_hit: false,
-            } => parts.push((d, RectangleLanes::new(r, &e.emitter, n)?)),
+            } => parts.push((d, lanes(sampler, e)?)),
             LightSampler::Nothing => {}
-            _ => return None,
+            LightSampler::Direction { .. } | LightSampler::Area(_) => return None,
         }
     }
-    Some(RectangleBlock::new(l.emitters.len(), parts))
+    Some(EmitterBlock::new(l.emitters.len(), parts))
+}
+
+/// The batched solid-angle kernel of `l`: every lit emitter a rectangle sampled by
+/// Ureña's map.
+fn rectangle_block(l: &LightEstimator) -> Option<RectangleBlock> {
+    let n = l.receiver.normal();
+    emitter_block(l, |s, e| match s {
+        DirectionSampler::Rectangle(r) => RectangleLanes::new(r, &e.emitter, n),
+        _ => None,
+    })
+}
+
+/// The batched Arvo kernel of `l`: every lit emitter a polygon fan the kernel can take
+/// (`batch::arvo`).
+fn arvo_block(l: &LightEstimator) -> Option<EmitterBlock<ArvoLanes>> {
+    let (p, n) = (l.receiver.point(), l.receiver.normal());
+    emitter_block(l, |s, e| match s {
+        DirectionSampler::Polygon {
+            sampler,
+            arvo: true,
+        } => ArvoLanes::new(sampler, &e.emitter, p, n),
+        _ => None,
+    })
 }
 
 /// Builds estimator `kind` for `scene` as a sample estimator (the engine attaches its
