@@ -22,6 +22,7 @@ pub mod presets;
 pub mod probe;
 pub mod sphere;
 pub mod state;
+pub mod svg;
 pub mod theme;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -120,6 +120,66 @@ fn a_small_race_shows_the_cores_numbers_for_the_same_seed() {
         2,
         "one table line and one row line at N = 4096:\n{csv}"
     );
+    assert_svg_export(&mut h, &studies);
+}
+
+/// "Charts SVG" writes the two error charts from the race's rows: one polyline per study
+/// in each (with as many points as rows of positive RMSE) and the N⁻⁰·⁵ guide, in a
+/// well-formed document.
+fn assert_svg_export(
+    h: &mut Harness<'static, SteradianApp>,
+    studies: &[steradian_app::lessons::RaceStudy],
+) {
+    let dir = std::env::temp_dir().join(format!("steradian_svg_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    race(h).config.export_dir = dir.display().to_string();
+    h.run();
+    // The button is low in the side panel: a click by accesskit, wherever it is scrolled.
+    h.get_by_label("Графики SVG").click_accesskit();
+    h.run();
+    let svg = std::fs::read_to_string(dir.join("estimator_race.svg")).unwrap();
+    let mut reader = quick_xml::Reader::from_str(&svg);
+    let mut lines = Vec::new();
+    loop {
+        match reader.read_event().expect("well-formed SVG") {
+            quick_xml::events::Event::Eof => break,
+            quick_xml::events::Event::Empty(e) if e.name().as_ref() == b"polyline" => {
+                let points = e.try_get_attribute("points").unwrap().map_or(0, |a| {
+                    a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .unwrap()
+                        .split(' ')
+                        .count()
+                });
+                lines.push(points);
+            }
+            _ => {}
+        }
+    }
+    // A study whose every RMSE is 0 (exact) has no point on log axes and no polyline.
+    let drawn: Vec<usize> = studies
+        .iter()
+        .map(|s| s.rows.iter().filter(|r| r.rmse > 0.0).count())
+        .filter(|&k| k > 0)
+        .collect();
+    let n = drawn.len();
+    assert!(n >= 9, "most studies drawn ({n})");
+    assert_eq!(
+        lines.len(),
+        2 * n + 1,
+        "two charts of {n} studies and one guide"
+    );
+    assert_eq!(
+        &lines[..n],
+        &drawn[..],
+        "a point per row of positive RMSE (against N)"
+    );
+    assert_eq!(lines[n], 2, "the guide is a segment");
+    assert_eq!(&lines[n + 1..], &drawn[..], "and against compute time");
+    assert!(
+        svg.contains("RMSE против N") && svg.contains("#161616"),
+        "Russian, dark"
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -207,6 +207,72 @@ impl EstimatorRace {
         .rect
     }
 
+    /// The error charts as data for an SVG export (`crate::svg`): RMSE against N with
+    /// the N^-1/2 guide, and RMSE against compute time; one series per study, in its
+    /// colour and its point set's dash.
+    pub(super) fn svg_charts(&self, lang: Lang) -> Vec<crate::svg::Chart> {
+        use crate::svg::{Chart, Dash, Series};
+        let dash = |points: &str| match points {
+            "jittered" => Dash::Dashed,
+            "sobol" => Dash::Dotted,
+            _ => Dash::Solid,
+        };
+        let series = |time: bool| -> Vec<Series> {
+            self.studies
+                .iter()
+                .enumerate()
+                .map(|(i, s)| {
+                    let xs: Vec<f64> = if time {
+                        study::cumulative_seconds(&s.rows)
+                    } else {
+                        s.rows.iter().map(|r| r.samples as f64).collect()
+                    };
+                    let slope = match (time, s.slope) {
+                        (false, Some(k)) => format!(" ({} {k:.2})", lang.tr("наклон", "slope")),
+                        _ => String::new(),
+                    };
+                    Series {
+                        name: format!("{}{slope}", s.title(lang)),
+                        color: self.color(i),
+                        dash: dash(s.points),
+                        points: log_points(xs.into_iter().zip(s.rows.iter().map(|r| r.rmse))),
+                    }
+                })
+                .collect()
+        };
+        let mut by_n = series(false);
+        let guide = self
+            .studies
+            .iter()
+            .find_map(|s| s.rows.iter().find(|r| r.rmse > 0.0))
+            .map(|r| [(r.samples as f64).log10(), r.rmse.log10()]);
+        if let Some([x0, y0]) = guide {
+            let x1 = (self.config.samples.max(2) as f64).log10();
+            by_n.push(Series {
+                name: "N⁻⁰·⁵".into(),
+                color: Color32::GRAY,
+                dash: Dash::Dashed,
+                points: vec![[x0, y0], [x1, y0 - 0.5 * (x1 - x0)]],
+            });
+        }
+        vec![
+            Chart {
+                title: lang.tr("RMSE против N", "RMSE against N").into(),
+                x_label: "N".into(),
+                y_label: "RMSE".into(),
+                series: by_n,
+            },
+            Chart {
+                title: lang
+                    .tr("RMSE против времени счёта", "RMSE against compute time")
+                    .into(),
+                x_label: lang.tr("время счёта, с", "compute time, s").into(),
+                y_label: "RMSE".into(),
+                series: series(true),
+            },
+        ]
+    }
+
     pub(super) fn table(&self, ui: &mut egui::Ui, lang: Lang) {
         let reference = self.reference.as_ref().copied().unwrap_or(f64::NAN);
         egui::ScrollArea::both()

@@ -4,7 +4,6 @@
 #[cfg(not(target_arch = "wasm32"))]
 use std::sync::Arc;
 
-#[cfg(not(target_arch = "wasm32"))]
 use eframe::egui;
 use steradian::estimate::{rows, study};
 
@@ -100,6 +99,68 @@ impl EstimatorRace {
             self.set_message(msg);
         }
         self.csv = Some(text);
+    }
+
+    /// The export controls: the folder, the table as CSV, the charts as PNG (the
+    /// window's pixels) and as SVG (from the data, light or dark), and the last message.
+    pub(super) fn export_controls(&mut self, ui: &mut egui::Ui, lang: crate::i18n::Lang) {
+        ui.horizontal(|ui| {
+            let l = ui.label(lang.tr("Папка:", "Folder:"));
+            ui.text_edit_singleline(&mut self.config.export_dir)
+                .labelled_by(l.id);
+        });
+        ui.horizontal_wrapped(|ui| {
+            let any = self.studies.iter().any(|s| !s.rows.is_empty());
+            if ui
+                .add_enabled(any, egui::Button::new(lang.tr("Таблица CSV", "Table CSV")))
+                .clicked()
+            {
+                self.export_csv();
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            if ui
+                .add_enabled(any, egui::Button::new(lang.tr("График PNG", "Chart PNG")))
+                .clicked()
+            {
+                self.export_png(ui.ctx());
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            if ui
+                .add_enabled(any, egui::Button::new(lang.tr("Графики SVG", "Charts SVG")))
+                .clicked()
+            {
+                self.export_svg(lang);
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            ui.checkbox(
+                &mut self.config.export_light,
+                lang.tr("светлый фон", "light background"),
+            );
+        });
+        if let Some(m) = self.message.lock().ok().and_then(|m| m.clone()) {
+            ui.label(m);
+        }
+        if cfg!(target_arch = "wasm32")
+            && let Some(csv) = &mut self.csv
+        {
+            ui.add(
+                egui::TextEdit::multiline(csv)
+                    .font(egui::TextStyle::Monospace)
+                    .desired_rows(8),
+            );
+        }
+    }
+
+    /// Writes the error charts as `estimator_race.svg` in the export folder.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn export_svg(&self, lang: crate::i18n::Lang) {
+        let svg = crate::svg::charts_svg(&self.svg_charts(lang), self.config.export_light);
+        let path = std::path::PathBuf::from(&self.config.export_dir).join("estimator_race.svg");
+        let msg = match std::fs::write(&path, svg) {
+            Ok(()) => format!("saved {}", path.display()),
+            Err(e) => format!("{}: {e}", path.display()),
+        };
+        self.set_message(msg);
     }
 
     pub(super) fn set_message(&self, msg: String) {

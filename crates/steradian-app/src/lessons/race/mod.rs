@@ -55,8 +55,11 @@ pub struct RaceConfig {
     pub runs: u32,
     /// Seed of the point sets.
     pub seed: u64,
-    /// Folder of the CSV and PNG exports.
+    /// Folder of the CSV, PNG and SVG exports.
     pub export_dir: String,
+    /// The SVG charts on a light background (for printed or projected light slides)
+    /// instead of a dark one.
+    pub export_light: bool,
 }
 
 impl Default for RaceConfig {
@@ -76,6 +79,7 @@ impl Default for RaceConfig {
             runs: 16,
             seed: 1,
             export_dir: ".".into(),
+            export_light: false,
         }
     }
 }
@@ -517,39 +521,7 @@ impl Lesson for EstimatorRace {
         ui.separator();
         ui.add_enabled_ui(!running, |ui| self.config_controls(ui, lang));
         ui.separator();
-        ui.horizontal(|ui| {
-            let l = ui.label(lang.tr("Папка:", "Folder:"));
-            ui.text_edit_singleline(&mut self.config.export_dir)
-                .labelled_by(l.id);
-        });
-        ui.horizontal(|ui| {
-            let any = self.studies.iter().any(|s| !s.rows.is_empty());
-            if ui
-                .add_enabled(any, egui::Button::new(lang.tr("Таблица CSV", "Table CSV")))
-                .clicked()
-            {
-                self.export_csv();
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            if ui
-                .add_enabled(any, egui::Button::new(lang.tr("График PNG", "Chart PNG")))
-                .clicked()
-            {
-                self.export_png(ui.ctx());
-            }
-        });
-        if let Some(m) = self.message.lock().ok().and_then(|m| m.clone()) {
-            ui.label(m);
-        }
-        if cfg!(target_arch = "wasm32")
-            && let Some(csv) = &mut self.csv
-        {
-            ui.add(
-                egui::TextEdit::multiline(csv)
-                    .font(egui::TextStyle::Monospace)
-                    .desired_rows(8),
-            );
-        }
+        self.export_controls(ui, lang);
     }
 
     fn saved(&mut self) -> Option<&mut dyn Saved> {
