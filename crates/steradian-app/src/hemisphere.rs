@@ -17,7 +17,8 @@ use crate::sphere::{PointInstance, PointSet};
 
 mod outlines;
 pub use outlines::{
-    BLOCKER, LAMP, Outline, on_sphere, outlines_3d, outlines_on_sphere_3d, scene_outlines,
+    BLOCKER, LAMP, Outline, fills_on_sphere_3d, on_sphere, outlines_3d, outlines_on_sphere_3d,
+    scene_outlines, sphere_fill_triangles,
 };
 
 /// Colour of a sample miss (zero radiance).

@@ -572,12 +572,7 @@ fn with_preset(
     };
     let mut h = gpu::app_sized(test, options, eframe::egui::vec2(1280.0, 1600.0))?;
     h.run();
-    let (name, text) = steradian_app::presets::PRESETS
-        .iter()
-        .find(|(n, _)| *n == preset)
-        .expect("the preset");
-    h.state_mut().load_preset(name, text);
-    h.run();
+    let text = gpu::load_preset(&mut h, preset);
     assert_eq!(
         h.state().lesson().id(),
         lesson,

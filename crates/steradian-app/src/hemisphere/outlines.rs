@@ -144,9 +144,123 @@ pub fn outlines_on_sphere_3d(
     }
 }
 
+/// The radial projection of the convex closed loop `points` onto the sphere of `radius`
+/// about `center` as triangles: the boundary cut as [`on_sphere`] does, a fan from the
+/// direction of the boundary points' mean, each fan triangle cut into `rings` bands along
+/// its two sides (points normalised onto the sphere, so every side is a great-circle arc).
+/// The pieces tile the spherical polygon exactly: the sum of their solid angles from
+/// `center` is the loop's solid angle. Empty when the loop has no mean direction.
+#[must_use]
+pub fn sphere_fill_triangles(
+    (center, radius): (DVec3, f64),
+    points: &[DVec3],
+    per_edge: u32,
+    rings: u32,
+) -> Vec<[DVec3; 3]> {
+    let rim: Vec<DVec3> = on_sphere(center, 1.0, points, per_edge)
+        .into_iter()
+        .map(|x| x - center)
+        .collect();
+    let Some(g) = rim.iter().copied().sum::<DVec3>().try_normalize() else {
+        return Vec::new();
+    };
+    let k = rings.max(1);
+    // The point at t ∈ [0, 1] from g to b, on their great circle, on the sphere.
+    let at = |b: DVec3, j: u32| -> DVec3 {
+        let t = f64::from(j) / f64::from(k);
+        center + radius * g.lerp(b, t).try_normalize().unwrap_or(g)
+    };
+    let n = rim.len();
+    let mut out = Vec::with_capacity(n * (2 * k as usize));
+    for i in 0..n {
+        let (a, b) = (rim[i], rim[(i + 1) % n]);
+        out.push([at(a, 0), at(a, 1), at(b, 1)]);
+        for j in 1..k {
+            let (a0, b0, a1, b1) = (at(a, j), at(b, j), at(a, j + 1), at(b, j + 1));
+            out.push([a0, a1, b1]);
+            out.push([a0, b1, b0]);
+        }
+    }
+    out
+}
+
+/// Fills `outlines` projected onto the sphere of `radius` about `center`
+/// ([`sphere_fill_triangles`]) in the 3-D view: lamps in translucent [`LAMP`], blockers
+/// in translucent [`BLOCKER`] — the solid angle each subtends at the receiver.
+pub fn fills_on_sphere_3d(
+    proj: &crate::sphere::Projector,
+    painter: &egui::Painter,
+    (center, radius): (DVec3, f64),
+    outlines: &[Outline],
+) {
+    for o in outlines {
+        let color = if o.lamp { LAMP } else { BLOCKER }.gamma_multiply(0.3);
+        let per_edge = if o.points.len() > 8 { 1 } else { 8 };
+        let mut mesh = egui::Mesh::default();
+        for tri in sphere_fill_triangles((center, radius), &o.points, per_edge, 6) {
+            let Some(v) = tri
+                .iter()
+                .map(|x| proj.project(*x))
+                .collect::<Option<Vec<_>>>()
+            else {
+                continue;
+            };
+            let base = u32::try_from(mesh.vertices.len()).unwrap_or(u32::MAX);
+            for q in v {
+                mesh.colored_vertex(q, color);
+            }
+            mesh.add_triangle(base, base + 1, base + 2);
+        }
+        painter.add(egui::Shape::mesh(mesh));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_fill_tiles_the_projection_exactly() {
+        let c = DVec3::new(0.3, -0.2, 0.1);
+        let r = 1.3;
+        // A quadrilateral in the tilted plane z = 2 + 0.2x + 0.1y, and a triangle off to
+        // the side.
+        let plane = |x: f64, y: f64| DVec3::new(x, y, 2.0 + 0.2 * x + 0.1 * y);
+        let quad = [
+            plane(-1.0, -0.5),
+            plane(0.8, -0.7),
+            plane(1.1, 0.9),
+            plane(-0.6, 0.8),
+        ];
+        let tri = [
+            DVec3::new(2.0, 0.0, 1.0),
+            DVec3::new(3.0, 0.5, 1.2),
+            DVec3::new(2.2, 1.5, 1.4),
+        ];
+        for loop_ in [&quad[..], &tri[..]] {
+            let poly = steradian::geometry::Polygon::new(loop_.to_vec()).expect("polygon");
+            let exact = steradian::solid_angle::polygon(c, &poly).expect("Ω");
+            for (per_edge, rings) in [(1, 1), (8, 6), (3, 4)] {
+                let tris = sphere_fill_triangles((c, r), loop_, per_edge, rings);
+                let mut sum = 0.0;
+                for t in &tris {
+                    for x in t {
+                        assert!(((*x - c).length() - r).abs() < 1e-13, "on the sphere");
+                    }
+                    // A flat triangle with its vertices on the sphere subtends the
+                    // spherical triangle of those vertices.
+                    sum += steradian::geometry::Triangle::new(*t)
+                        .and_then(|t| steradian::solid_angle::triangle(c, &t))
+                        .unwrap_or(0.0);
+                }
+                assert!(
+                    (sum - exact).abs() < 1e-12 * exact,
+                    "{per_edge}/{rings}: Σ {sum} vs Ω {exact}"
+                );
+            }
+        }
+        assert!(sphere_fill_triangles((c, r), &[c, c, c], 4, 2).is_empty());
+    }
 
     #[test]
     fn outlines_on_the_sphere_are_the_edges_great_circle_arcs() {

@@ -108,6 +108,21 @@ mod app {
         )
     }
 
+    /// Loads preset `preset` (by name, from the app's embedded presets) as the Scene menu
+    /// does, and runs the frames that follow; returns the preset's TOML.
+    ///
+    /// # Panics
+    /// When there is no such preset.
+    pub fn load_preset(h: &mut Harness<'static, SteradianApp>, preset: &str) -> &'static str {
+        let (name, text) = steradian_app::presets::PRESETS
+            .iter()
+            .find(|(n, _)| *n == preset)
+            .expect("the preset");
+        h.state_mut().load_preset(name, text);
+        h.run();
+        text
+    }
+
     /// The app opened on `lesson` with fresh state and `run` (the `--run` option), at
     /// its last step (everything shown), before any frame has run.
     pub fn app_launch(
@@ -175,4 +190,6 @@ mod app {
 }
 
 #[allow(unused_imports)]
-pub use app::{MemStorage, app, app_launch, app_sized, app_unrun, app_with, assert_label};
+pub use app::{
+    MemStorage, app, app_launch, app_sized, app_unrun, app_with, assert_label, load_preset,
+};

@@ -227,8 +227,9 @@ impl Lesson for Irradiance {
         proj.text(&painter, center + 1.4 * n, "n", Color32::LIGHT_GREEN);
         if let Some(r) = run {
             hemisphere::outlines_3d(&proj, &painter, &r.others, 1.5 * cx.line);
-            // Their solid angles: the outlines projected onto the unit sphere about p
-            // (the first lamp's is filled by the view itself).
+            // Their solid angles: the shapes projected onto the unit sphere about p,
+            // filled and outlined (the first lamp's is filled by the view itself).
+            hemisphere::fills_on_sphere_3d(&proj, &painter, (center, 1.0), &r.others);
             hemisphere::outlines_on_sphere_3d(&proj, &painter, (center, 1.0), &r.others, cx.line);
         }
         proj.text(&painter, center, "p", text);
