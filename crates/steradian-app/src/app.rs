@@ -57,7 +57,7 @@ impl Default for Settings {
             zoom: 1.0,
             lesson: "plane_angle".into(),
             steps: BTreeMap::new(),
-            export_dir: ".".into(),
+            export_dir: crate::exports::default_dir(),
             theme: Theme::Dark,
             presentation: false,
             line_width: 1.5,
@@ -103,6 +103,9 @@ pub struct Options {
     /// menu does: into the open lesson when it takes scenes, else into the first lesson
     /// that does (`--preset`).
     pub preset: Option<String>,
+    /// The default export folder for this process (`--export-dir`) instead of
+    /// [`crate::exports::default_dir`]'s; a folder saved in the state is kept.
+    pub export_dir: Option<String>,
 }
 
 /// Frame-time statistics of the UI pass (layout; measured in `ui`).
@@ -172,6 +175,9 @@ impl SteradianApp {
         // page keeps the browser from zooming too: `web/index.html`).
         #[cfg(target_arch = "wasm32")]
         cc.egui_ctx.options_mut(|o| o.zoom_with_keyboard = true);
+        if let Some(dir) = &options.export_dir {
+            crate::exports::set_default_dir(dir);
+        }
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             crate::sphere::install(rs);
             true

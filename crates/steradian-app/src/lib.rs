@@ -13,6 +13,7 @@
 
 pub mod app;
 pub mod emitter;
+pub mod exports;
 pub mod format;
 pub mod hemisphere;
 pub mod i18n;

@@ -3,8 +3,10 @@
 //! ```text
 //! steradian-app [--lesson ID] [--step N] [--lang ru|en] [--scale X] [--screenshot PATH]
 //!               [--exit-after-frames N] [--fresh] [--frame-stats] [--size WxH] [--run]
-//!               [--presentation] [--preset NAME]
+//!               [--presentation] [--preset NAME] [--export-dir DIR]
 //! ```
+//! `--export-dir DIR` makes DIR the default export folder for this run (instead of the
+//! pictures folder or the data folder, `steradian_app::exports`).
 //! `--preset NAME` loads a preset scene (`assets/scenes/NAME.toml`, as the Scene menu
 //! does) into the open lesson, or the first lesson that takes it.
 //! `--presentation` opens in the presentation view (key `P`).
@@ -30,7 +32,7 @@ const SIZE_RANGE: std::ops::RangeInclusive<u32> = 64..=16384;
 #[cfg(not(target_arch = "wasm32"))]
 const USAGE: &str = "usage: steradian-app [--lesson ID] [--step N] [--lang ru|en] [--scale X] \
                      [--screenshot PATH] [--exit-after-frames N] [--fresh] [--frame-stats] \
-                     [--size WxH] [--run] [--presentation] [--preset NAME]";
+                     [--size WxH] [--run] [--presentation] [--preset NAME] [--export-dir DIR]";
 
 /// `--size WxH`: whole pixels, each side within [`SIZE_RANGE`].
 #[cfg(not(target_arch = "wasm32"))]
@@ -127,6 +129,7 @@ fn parse_args() -> Result<(steradian_app::Options, [f32; 2]), String> {
             "--run" => o.run = true,
             "--presentation" => o.presentation = true,
             "--preset" => o.preset = Some(parse_preset(&value("--preset")?)?),
+            "--export-dir" => o.export_dir = Some(value("--export-dir")?),
             "--help" | "-h" => return Err(USAGE.into()),
             other => return Err(format!("{other}: unknown argument (try --help)")),
         }

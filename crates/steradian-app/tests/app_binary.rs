@@ -99,6 +99,7 @@ fn bad_sizes_lang_and_scale_exit_2_with_one_line_before_any_window() {
         (&["--size", "20000x800"], "--size: expected WIDTHxHEIGHT"),
         (&["--size", "1280"], "--size: expected WIDTHxHEIGHT"),
         (&["--lang", "klingon"], "--lang: expected ru or en"),
+        (&["--export-dir"], "--export-dir: needs a value"),
         (
             &["--preset", "nope"],
             "--preset: unknown preset \"nope\" (expected one of blocker",

@@ -120,11 +120,13 @@ impl SteradianApp {
             Ok(text) => {
                 #[cfg(not(target_arch = "wasm32"))]
                 {
-                    let path = PathBuf::from(&self.settings.export_dir)
-                        .join(format!("{}.toml", self.lesson().id()));
-                    match std::fs::write(&path, &text) {
-                        Ok(()) => self.messages.push(format!("saved {}", path.display())),
-                        Err(e) => self.messages.push(format!("{}: {e}", path.display())),
+                    let name = format!("{}.toml", self.lesson().id());
+                    match crate::exports::file_in(&self.settings.export_dir, &name) {
+                        Ok(path) => match std::fs::write(&path, &text) {
+                            Ok(()) => self.messages.push(format!("saved {}", path.display())),
+                            Err(e) => self.messages.push(format!("{}: {e}", path.display())),
+                        },
+                        Err(e) => self.messages.push(e),
                     }
                 }
                 self.scene_text = Some(text);
@@ -147,7 +149,9 @@ impl SteradianApp {
 
     pub(super) fn export_png(&mut self, ctx: &egui::Context) {
         let name = format!("steradian-{}-{}.png", self.lesson().id(), self.frames);
-        let path = PathBuf::from(&self.settings.export_dir).join(name);
-        self.request_screenshot(ctx, path);
+        match crate::exports::file_in(&self.settings.export_dir, &name) {
+            Ok(path) => self.request_screenshot(ctx, path),
+            Err(e) => self.messages.push(e),
+        }
     }
 }

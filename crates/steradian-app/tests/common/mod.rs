@@ -100,6 +100,12 @@ mod app {
         size: egui::Vec2,
     ) -> Option<Harness<'static, SteradianApp>> {
         let rs = super::render_state(test)?;
+        // One export folder for every test, whatever the machine's pictures or data
+        // folder (the race's and the picture's folder fields show it in snapshots).
+        let options = Options {
+            export_dir: options.export_dir.or_else(|| Some("exports".to_owned())),
+            ..options
+        };
         Some(
             Harness::builder()
                 .with_size(size)

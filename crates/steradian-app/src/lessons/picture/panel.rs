@@ -155,7 +155,8 @@ pub(super) fn export_buttons(p: &mut Picture, ui: &mut egui::Ui, lang: Lang) {
         return;
     }
     let Some(images) = p.images() else { return };
-    let dir = std::path::PathBuf::from(&p.settings.export_dir);
+    let dir = &p.settings.export_dir;
+    let file = |name: &str| crate::exports::file_in(dir, name);
     let shown = p.settings.shown.min(KINDS.len() - 1);
     let mut message = None;
     if ui.button(lang.tr("сохранить PNG", "save PNG")).clicked() {
@@ -167,17 +168,21 @@ pub(super) fn export_buttons(p: &mut Picture, ui: &mut egui::Ui, lang: Lang) {
             paint::color_image(w, h, |k| exposure.color(images.estimated[shown].mean(k))),
             paint::color_image(w, h, |k| paint::error_color(images.error(shown, k), s)),
         ];
-        let path = dir.join("picture.png");
-        message =
-            Some(common::save_png(&export::side_by_side(&panes, 8), &path).unwrap_or_else(|e| e));
+        message = Some(match file("picture.png") {
+            Ok(path) => {
+                common::save_png(&export::side_by_side(&panes, 8), &path).unwrap_or_else(|e| e)
+            }
+            Err(e) => e,
+        });
     }
     if ui.button(lang.tr("сохранить EXR", "save EXR")).clicked() {
         let (w, h) = (images.width, images.height);
         let est: Vec<f64> = (0..w * h)
             .map(|k| images.estimated[shown].mean(k))
             .collect();
-        let a = export::save_exr(&images.exact, w, h, &dir.join("picture_exact.exr"));
-        let b = export::save_exr(&est, w, h, &dir.join("picture_estimate.exr"));
+        let a =
+            file("picture_exact.exr").and_then(|path| export::save_exr(&images.exact, w, h, &path));
+        let b = file("picture_estimate.exr").and_then(|path| export::save_exr(&est, w, h, &path));
         message = Some(match (a, b) {
             (Ok(a), Ok(b)) => format!("{a}, {b}"),
             (Err(e), _) | (_, Err(e)) => e,

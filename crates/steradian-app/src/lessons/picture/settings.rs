@@ -106,7 +106,7 @@ impl Default for Settings {
             shown: 3,
             exposure: 0.0,
             tone: Tone::Gamma,
-            export_dir: ".".to_owned(),
+            export_dir: crate::exports::default_dir(),
         }
     }
 }

@@ -91,10 +91,12 @@ impl EstimatorRace {
         let text = self.csv();
         #[cfg(not(target_arch = "wasm32"))]
         {
-            let path = std::path::PathBuf::from(&self.config.export_dir).join("estimator_race.csv");
-            let msg = match std::fs::write(&path, &text) {
-                Ok(()) => format!("saved {}", path.display()),
-                Err(e) => format!("{}: {e}", path.display()),
+            let msg = match crate::exports::file_in(&self.config.export_dir, "estimator_race.csv") {
+                Ok(path) => match std::fs::write(&path, &text) {
+                    Ok(()) => format!("saved {}", path.display()),
+                    Err(e) => format!("{}: {e}", path.display()),
+                },
+                Err(e) => e,
             };
             self.set_message(msg);
         }
@@ -155,10 +157,12 @@ impl EstimatorRace {
     #[cfg(not(target_arch = "wasm32"))]
     pub fn export_svg(&self, lang: crate::i18n::Lang) {
         let svg = crate::svg::charts_svg(&self.svg_charts(lang), self.config.export_light);
-        let path = std::path::PathBuf::from(&self.config.export_dir).join("estimator_race.svg");
-        let msg = match std::fs::write(&path, svg) {
-            Ok(()) => format!("saved {}", path.display()),
-            Err(e) => format!("{}: {e}", path.display()),
+        let msg = match crate::exports::file_in(&self.config.export_dir, "estimator_race.svg") {
+            Ok(path) => match std::fs::write(&path, svg) {
+                Ok(()) => format!("saved {}", path.display()),
+                Err(e) => format!("{}: {e}", path.display()),
+            },
+            Err(e) => e,
         };
         self.set_message(msg);
     }
@@ -175,7 +179,13 @@ impl EstimatorRace {
             self.set_message("no chart to save".into());
             return;
         };
-        let path = std::path::PathBuf::from(&self.config.export_dir).join("estimator_race.png");
+        let path = match crate::exports::file_in(&self.config.export_dir, "estimator_race.png") {
+            Ok(path) => path,
+            Err(e) => {
+                self.set_message(e);
+                return;
+            }
+        };
         let message = Arc::clone(&self.message);
         let ppp = ctx.pixels_per_point();
         let ctx2 = ctx.clone();

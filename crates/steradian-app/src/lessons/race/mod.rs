@@ -78,7 +78,7 @@ impl Default for RaceConfig {
             samples: 1_000_000,
             runs: 16,
             seed: 1,
-            export_dir: ".".into(),
+            export_dir: crate::exports::default_dir(),
             export_light: false,
         }
     }
