@@ -1,5 +1,6 @@
-//! Log-log line charts as SVG, for slides: the race's charts written from their data (not
-//! the window's pixels), at any size, on a light or a dark background, with the legend
+//! Line charts as SVG, for slides (log or linear axes): the race's and
+//! the failure gallery's charts written from their data (not the window's pixels), at
+//! any size, on a light or a dark background, with the legend
 //! beside the plot (never over a curve, as wide as its longest text) and every decade
 //! ticked and labelled 10ⁿ (past ten decades on the y axis, every second or third).
 //!
@@ -8,7 +9,8 @@
 //! [`LEGEND_GAP`] right of it; charts are stacked [`CHART_H`] apart. A point (x, y) given
 //! as (log₁₀ X, log₁₀ Y) lands at `MARGIN_L + PLOT_W·(x − x₀)/(x₁ − x₀)`,
 //! `top + MARGIN_T + PLOT_H·(y₁ − y)/(y₁ − y₀)`, with [x₀, x₁] and [y₀, y₁] the whole
-//! decades around the chart's points.
+//! decades around the chart's points (on a linear x axis, x as it is, over the range
+//! [`linear_ticks`] gives).
 
 use std::fmt::Write as _;
 
@@ -57,7 +59,7 @@ pub struct Series {
     pub points: Vec<[f64; 2]>,
 }
 
-/// One log-log chart.
+/// One chart: log-log unless an axis is marked linear.
 #[derive(Debug, Clone)]
 pub struct Chart {
     /// Title above the plot.
@@ -68,29 +70,116 @@ pub struct Chart {
     pub y_label: String,
     /// The curves.
     pub series: Vec<Series>,
+    /// A linear x axis (points' x as they are) instead of a log one (x = log₁₀ X).
+    pub linear_x: bool,
+    /// A linear y axis, likewise.
+    pub linear_y: bool,
 }
 
-/// The whole decades [⌊min⌋, ⌈max⌉] around `values` (at least one decade wide), or
-/// [0, 1] when there are none.
+/// The whole decades [⌊min⌋, ⌈max⌉] around the log₁₀ values `values` (at least one decade
+/// wide), or `None` when none is finite.
 #[must_use]
-pub fn decades(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub fn decades(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = bounds(values)?;
+    let (lo, hi) = (lo.floor(), hi.ceil());
+    Some(if hi > lo { (lo, hi) } else { (lo, lo + 1.0) })
+}
+
+fn bounds(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
             (a.min(v), b.max(v))
         });
-    if lo > hi {
-        return (0.0, 1.0);
-    }
-    let (lo, hi) = (lo.floor(), hi.ceil());
-    if hi > lo { (lo, hi) } else { (lo, lo + 1.0) }
+    (lo <= hi).then_some((lo, hi))
 }
 
-/// The axis ranges of `chart`: whole decades around its points.
+/// A linear axis around `values`: the range widened to multiples of a step of 1, 2 or 5
+/// times a power of ten that gives at most eight intervals; [0, 1] by 0.2 without values.
+/// Returns (lo, hi, step).
 #[must_use]
-pub fn ranges(chart: &Chart) -> ((f64, f64), (f64, f64)) {
+pub fn linear_ticks(values: impl Iterator<Item = f64>) -> (f64, f64, f64) {
+    let Some((lo, hi)) = bounds(values) else {
+        return (0.0, 1.0, 0.2);
+    };
+    let span = if hi > lo { hi - lo } else { lo.abs().max(1.0) };
+    let mag = 10f64.powf((span / 8.0).log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|st| span / st <= 8.0)
+        .unwrap_or(10.0 * mag);
+    let (a, b) = ((lo / step).floor() * step, (hi / step).ceil() * step);
+    (a, if b > a { b } else { a + step }, step)
+}
+
+/// One axis as drawn: its range and its ticks (position, label; an empty label for a
+/// grid line without one).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Lower end, axis units.
+    pub lo: f64,
+    /// Upper end, axis units.
+    pub hi: f64,
+    /// Ticks.
+    pub ticks: Vec<(f64, String)>,
+}
+
+impl Axis {
+    /// A log axis over the log₁₀ values: a tick per decade, labelled 10ⁿ (past ten
+    /// decades every second or third, counting from the top).
+    #[must_use]
+    pub fn log(values: impl Iterator<Item = f64>) -> Self {
+        let (lo, hi) = decades(values).unwrap_or((0.0, 1.0));
+        #[allow(clippy::cast_possible_truncation)] // whole decades of plotted values
+        let (a, b) = (lo as i64, hi as i64);
+        let every = ((b - a + 9) / 10).max(1);
+        let ticks = (a..=b)
+            .map(|k| {
+                let label = if (b - k) % every == 0 {
+                    pow10_text(k)
+                } else {
+                    String::new()
+                };
+                (k as f64, label)
+            })
+            .collect();
+        Self { lo, hi, ticks }
+    }
+
+    /// A linear axis over the values ([`linear_ticks`]), labelled with the step's decimals.
+    #[must_use]
+    pub fn linear(values: impl Iterator<Item = f64>) -> Self {
+        let (lo, hi, step) = linear_ticks(values);
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let decimals = (-step.log10().floor()).max(0.0) as usize;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let n = ((hi - lo) / step).round() as usize;
+        let ticks = (0..=n)
+            .map(|i| {
+                let v = lo + step * i as f64;
+                // "−0.0" reads as 0.
+                let v = if v.abs() < 0.5 * step { 0.0 } else { v };
+                (v, format!("{v:.decimals$}").replace('-', "−"))
+            })
+            .collect();
+        Self { lo, hi, ticks }
+    }
+}
+
+/// The axes of `chart`: whole decades around its points on log axes, [`linear_ticks`] on
+/// a linear one.
+#[must_use]
+pub fn axes(chart: &Chart) -> (Axis, Axis) {
     let pts = || chart.series.iter().flat_map(|s| s.points.iter());
-    (decades(pts().map(|p| p[0])), decades(pts().map(|p| p[1])))
+    let axis = |linear: bool, i: usize| {
+        if linear {
+            Axis::linear(pts().map(|p| p[i]))
+        } else {
+            Axis::log(pts().map(|p| p[i]))
+        }
+    };
+    (axis(chart.linear_x, 0), axis(chart.linear_y, 1))
 }
 
 /// 10ⁿ with a superscript exponent.
@@ -158,7 +247,8 @@ pub fn charts_svg(charts: &[Chart], light: bool) -> String {
 }
 
 fn chart(s: &mut String, c: &Chart, top: f64, (fg, grid): (&str, &str)) {
-    let ((x0, x1), (y0, y1)) = ranges(c);
+    let (xa, ya) = axes(c);
+    let (x0, x1, y0, y1) = (xa.lo, xa.hi, ya.lo, ya.hi);
     let (left, ptop) = (MARGIN_L, top + MARGIN_T);
     let px = |x: f64| left + PLOT_W * (x - x0) / (x1 - x0);
     let py = |y: f64| ptop + PLOT_H * (y1 - y) / (y1 - y0);
@@ -173,37 +263,25 @@ fn chart(s: &mut String, c: &Chart, top: f64, (fg, grid): (&str, &str)) {
         "<rect class=\"plot\" x=\"{left}\" y=\"{ptop}\" width=\"{PLOT_W}\" height=\"{PLOT_H}\" \
          fill=\"none\" stroke=\"{fg}\"/>"
     );
-    #[allow(clippy::cast_possible_truncation)] // whole decades of plotted values
-    for k in (x0 as i64)..=(x1 as i64) {
-        let x = px(k as f64);
+    for (v, label) in &xa.ticks {
+        let x = px(*v);
         let _ = writeln!(
             s,
             "<line x1=\"{x:.2}\" y1=\"{ptop}\" x2=\"{x:.2}\" y2=\"{}\" stroke=\"{grid}\"/>\
-             <text class=\"xtick\" x=\"{x:.2}\" y=\"{}\" fill=\"{fg}\" text-anchor=\"middle\">{}</text>",
+             <text class=\"xtick\" x=\"{x:.2}\" y=\"{}\" fill=\"{fg}\" text-anchor=\"middle\">{label}</text>",
             ptop + PLOT_H,
             ptop + PLOT_H + 22.0,
-            pow10_text(k)
         );
     }
-    // Every decade has its grid line; past ten decades every `every`-th is labelled.
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let every = (((y1 - y0) / 10.0).ceil() as i64).max(1);
-    #[allow(clippy::cast_possible_truncation)]
-    for k in (y0 as i64)..=(y1 as i64) {
-        let y = py(k as f64);
-        let label = if (k - y1 as i64) % every == 0 {
-            pow10_text(k)
-        } else {
-            String::new()
-        };
+    for (v, label) in &ya.ticks {
+        let y = py(*v);
         let _ = writeln!(
             s,
             "<line x1=\"{left}\" y1=\"{y:.2}\" x2=\"{}\" y2=\"{y:.2}\" stroke=\"{grid}\"/>\
-             <text class=\"ytick\" x=\"{}\" y=\"{:.2}\" fill=\"{fg}\" text-anchor=\"end\">{}</text>",
+             <text class=\"ytick\" x=\"{}\" y=\"{:.2}\" fill=\"{fg}\" text-anchor=\"end\">{label}</text>",
             left + PLOT_W,
             left - 8.0,
             y + 5.0,
-            label
         );
     }
     let _ = writeln!(

@@ -68,22 +68,59 @@ fn sample() -> Chart {
                 points: vec![[2.0, -2.2], [3.0, -2.7]],
             },
         ],
+        linear_x: false,
+        linear_y: false,
     }
 }
 
 #[test]
 fn axes_span_whole_decades_around_the_points() {
-    assert_eq!(decades([1.5, 4.0, -0.2].into_iter()), (-1.0, 4.0));
+    assert_eq!(decades([1.5, 4.0, -0.2].into_iter()), Some((-1.0, 4.0)));
     assert_eq!(
         decades([2.0].into_iter()),
-        (2.0, 3.0),
+        Some((2.0, 3.0)),
         "at least one decade"
     );
-    assert_eq!(decades(std::iter::empty()), (0.0, 1.0));
-    let ((x0, x1), (y0, y1)) = ranges(&sample());
-    assert_eq!((x0, x1), (1.0, 4.0));
+    assert_eq!(decades([f64::NEG_INFINITY, f64::NAN].into_iter()), None);
+    // Case (g)'s flat bias: relative RMSE 0.63–0.65 stays inside [10⁻¹, 10⁰].
+    let flat = [0.63_f64, 0.65, 0.64].map(f64::log10);
+    assert_eq!(decades(flat.into_iter()), Some((-1.0, 0.0)));
+    let (x, y) = axes(&sample());
+    assert_eq!((x.lo, x.hi), (1.0, 4.0));
     // y from log10(0.3) − 2 = −2.52 to log10(0.3) − 0.75 = −1.27.
-    assert_eq!((y0, y1), (-3.0, -1.0));
+    assert_eq!((y.lo, y.hi), (-3.0, -1.0));
+}
+
+#[test]
+fn linear_axes_take_steps_of_1_2_or_5_times_a_power_of_ten() {
+    // z from −0.7 to 0.7 (case (e)): steps of 0.2 from −0.8 to 0.8, eight intervals.
+    assert_eq!(linear_ticks([-0.7, 0.1, 0.7].into_iter()), (-0.8, 0.8, 0.2));
+    let (lo, hi, step) = linear_ticks([3.0, 47.0].into_iter());
+    assert_eq!((lo, hi, step), (0.0, 50.0, 10.0));
+    assert_eq!(linear_ticks(std::iter::empty()), (0.0, 1.0, 0.2));
+    let a = Axis::linear([-0.7, 0.7].into_iter());
+    let labels: Vec<&str> = a.ticks.iter().map(|(_, l)| l.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "−0.8", "−0.6", "−0.4", "−0.2", "0.0", "0.2", "0.4", "0.6", "0.8"
+        ]
+    );
+    // A chart with a linear x puts x as it is on the axis.
+    let mut c = sample();
+    c.linear_x = true;
+    c.series[0].points = vec![[-0.7, -1.5], [0.7, -2.5]];
+    c.series[1].points.clear();
+    let svg = charts_svg(std::slice::from_ref(&c), true);
+    let els = elements(&svg);
+    let line = els
+        .iter()
+        .find(|(n, a)| n == "polyline" && attr(a, "class") == "series")
+        .map(|(_, a)| attr(a, "points").to_owned())
+        .expect("a series");
+    // x ∈ [−0.8, 0.8] over 640 units from 90: −0.7 → 130, 0.7 → 690; y ∈ [−3, −1] over
+    // 360 from 40: −1.5 → 130, −2.5 → 310.
+    assert_eq!(line, "130.00,130.00 690.00,310.00");
 }
 
 #[test]

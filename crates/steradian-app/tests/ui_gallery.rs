@@ -302,3 +302,102 @@ fn run_option_computes_the_selected_case_at_launch() {
         }
     }
 }
+
+/// "Chart SVG" writes the selected case's chart from its curves: a polyline per curve
+/// shown, and (on case (e)'s linear axes) every point where the axis labels put it — the
+/// map from value to position read back from two labelled ticks of each axis.
+#[test]
+fn the_gallery_exports_its_chart_as_svg() {
+    let Some(mut h) = harness("gallery_svg", "failures") else {
+        return;
+    };
+    h.state_mut().set_step(usize::MAX);
+    run_case(&mut h, Case::Grazing);
+    let dir = std::env::temp_dir().join(format!("steradian_gallery_svg_{}", std::process::id()));
+    h.state_mut()
+        .lesson_as::<lessons::Failures>()
+        .expect("the gallery")
+        .export_dir = dir.display().to_string();
+    h.run();
+    h.get_by_label("График SVG").click_accesskit();
+    h.run();
+    let svg = std::fs::read_to_string(dir.join("failures_grazing.svg")).expect("written");
+    std::fs::remove_dir_all(&dir).ok();
+    let mut reader = quick_xml::Reader::from_str(&svg);
+    let (mut lines, mut ticks) = (Vec::new(), [Vec::new(), Vec::new()]);
+    let mut pending: Option<(usize, f64)> = None;
+    loop {
+        use quick_xml::events::Event;
+        let attr = |e: &quick_xml::events::BytesStart<'_>, k: &str| -> String {
+            e.try_get_attribute(k)
+                .expect("attribute")
+                .map(|a| {
+                    a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .expect("value")
+                        .into_owned()
+                })
+                .unwrap_or_default()
+        };
+        match reader.read_event().expect("well-formed SVG") {
+            Event::Eof => break,
+            Event::Empty(e) if e.name().as_ref() == b"polyline" => {
+                let pts: Vec<[f64; 2]> = attr(&e, "points")
+                    .split(' ')
+                    .map(|p| {
+                        let (x, y) = p.split_once(',').expect("x,y");
+                        [x.parse().expect("x"), y.parse().expect("y")]
+                    })
+                    .collect();
+                lines.push(pts);
+            }
+            Event::Start(e) if e.name().as_ref() == b"text" => {
+                pending = match attr(&e, "class").as_str() {
+                    "xtick" => Some((0, attr(&e, "x").parse().expect("x"))),
+                    "ytick" => Some((1, attr(&e, "y").parse::<f64>().expect("y") - 5.0)),
+                    _ => None,
+                };
+            }
+            Event::Text(t) => {
+                if let Some((axis, pos)) = pending.take() {
+                    let label = t.decode().expect("text").replace('−', "-");
+                    if let Ok(v) = label.parse::<f64>() {
+                        ticks[axis].push((v, pos));
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    let l = h
+        .state_mut()
+        .lesson_as::<lessons::Failures>()
+        .expect("the gallery");
+    let series = l
+        .job()
+        .expect("run")
+        .as_ref()
+        .expect("no error")
+        .series()
+        .to_vec();
+    assert_eq!(lines.len(), series.len(), "a polyline per curve");
+    // value → position on each axis, from its first and last labelled ticks.
+    let map = |t: &[(f64, f64)], v: f64| {
+        let ((v0, p0), (v1, p1)) = (t[0], t[t.len() - 1]);
+        p0 + (v - v0) * (p1 - p0) / (v1 - v0)
+    };
+    assert!(
+        ticks[0].len() >= 3 && ticks[1].len() >= 3,
+        "labelled ticks: {ticks:?}"
+    );
+    for (line, s) in lines.iter().zip(&series) {
+        assert_eq!(line.len(), s.points.len(), "{:?}: every point", s.id);
+        for (p, q) in line.iter().zip(&s.points) {
+            assert!(
+                (p[0] - map(&ticks[0], q[0])).abs() < 0.02
+                    && (p[1] - map(&ticks[1], q[1])).abs() < 0.02,
+                "{:?}: {q:?} drawn at {p:?}",
+                s.id
+            );
+        }
+    }
+}

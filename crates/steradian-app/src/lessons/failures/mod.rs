@@ -9,6 +9,7 @@ use egui_plot::{Line, Plot, PlotPoints};
 use serde::{Deserialize, Serialize};
 
 mod cases;
+mod export;
 mod job;
 mod series;
 mod tests;
@@ -39,6 +40,13 @@ pub struct Failures {
     job: Option<steradian::Result<CaseJob>>,
     #[serde(skip)]
     pole: Option<steradian::Result<[Vec<[f64; 2]>; 2]>>,
+    /// Folder of the SVG export.
+    pub export_dir: String,
+    /// The SVG on a light background instead of a dark one.
+    pub export_light: bool,
+    /// The last export's message.
+    #[serde(skip)]
+    message: Option<String>,
 }
 
 impl Default for Failures {
@@ -47,6 +55,9 @@ impl Default for Failures {
             selected: Case::CloseLight.name().to_owned(),
             job: None,
             pole: None,
+            export_dir: crate::exports::default_dir(),
+            export_light: false,
+            message: None,
         }
     }
 }
@@ -205,30 +216,7 @@ impl Failures {
         if log_y {
             plot = plot.y_axis_formatter(pow10_label);
         }
-        let series: &[Series] = match &self.job {
-            Some(Ok(j)) => j.series(),
-            _ => &[],
-        };
-        // The curves to draw (a case's robust curves from step 2 on), with their colours:
-        // the first failing method orange, a second one amber, the robust ones green.
-        let mut bad = 0;
-        let shown: Vec<(&Series, Color32)> = series
-            .iter()
-            .filter(|s| s.fails || cx.step > 0)
-            .map(|s| {
-                let colour = if s.fails {
-                    bad += 1;
-                    if bad == 1 {
-                        Color32::from_rgb(255, 110, 60)
-                    } else {
-                        Color32::from_rgb(240, 190, 60)
-                    }
-                } else {
-                    Color32::from_rgb(90, 200, 120)
-                };
-                (s, colour)
-            })
-            .collect();
+        let shown = self.shown(cx.step);
         if log_y {
             // Whole decades around the curves, so that a flat curve (case (g)'s constant
             // bias) reads as flat against labelled 10ⁿ ticks instead of being zoomed into
@@ -239,7 +227,7 @@ impl Failures {
                     .filter(|q| (!log_x || q[0] > 0.0) && q[1] > 0.0)
                     .map(|q| q[1].log10())
             });
-            if let Some((lo, hi)) = log_decades(ys) {
+            if let Some((lo, hi)) = crate::svg::decades(ys) {
                 plot = plot.include_y(lo).include_y(hi);
             }
         }
@@ -417,6 +405,8 @@ impl Lesson for Failures {
             }
             None => {}
         }
+        ui.separator();
+        self.export_controls(ui, lang, cx.step);
     }
 
     fn saved(&mut self) -> Option<&mut dyn Saved> {
@@ -438,18 +428,4 @@ impl Lesson for Failures {
     fn has_run(&self) -> bool {
         self.job.is_some()
     }
-}
-/// The whole decades [⌊lo⌋, ⌈hi⌉] around the log₁₀ values `ys` (at least one decade
-/// wide), or `None` without finite values.
-pub(crate) fn log_decades(ys: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
-    let (lo, hi) = ys
-        .filter(|y| y.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
-            (a.min(y), b.max(y))
-        });
-    if !lo.is_finite() {
-        return None;
-    }
-    let (a, b) = (lo.floor(), hi.ceil());
-    Some((a, if b > a { b } else { a + 1.0 }))
 }

@@ -159,21 +159,3 @@ mod cases {
         );
     }
 }
-
-#[cfg(test)]
-mod axes {
-    use super::super::log_decades;
-
-    #[test]
-    fn log_axes_span_whole_decades_around_the_curves() {
-        // Case (g)'s flat bias: relative RMSE 0.63–0.65 stays inside [10⁻¹, 10⁰].
-        let flat = [0.63_f64, 0.65, 0.64].map(f64::log10);
-        assert_eq!(log_decades(flat.into_iter()), Some((-1.0, 0.0)));
-        // A falling curve from 0.5 down to 2e-4: from 10⁻⁴ to 10⁰.
-        let falling = [0.5_f64, 1e-2, 2e-4].map(f64::log10);
-        assert_eq!(log_decades(falling.into_iter()), Some((-4.0, 0.0)));
-        // Exactly on a decade: still one decade wide.
-        assert_eq!(log_decades([-2.0].into_iter()), Some((-2.0, -1.0)));
-        assert_eq!(log_decades([f64::NEG_INFINITY, f64::NAN].into_iter()), None);
-    }
-}

@@ -262,6 +262,8 @@ impl EstimatorRace {
                 x_label: "N".into(),
                 y_label: "RMSE".into(),
                 series: by_n,
+                linear_x: false,
+                linear_y: false,
             },
             Chart {
                 title: lang
@@ -270,6 +272,8 @@ impl EstimatorRace {
                 x_label: lang.tr("время счёта, с", "compute time, s").into(),
                 y_label: "RMSE".into(),
                 series: series(true),
+                linear_x: false,
+                linear_y: false,
             },
         ]
     }
