@@ -7,6 +7,17 @@ use super::{Failures, Series, case_axes, case_title};
 use crate::i18n::Lang;
 use crate::svg::{Chart, Dash, Series as SvgSeries};
 
+/// `points` as a chart plots them: log₁₀ of a coordinate on a log axis, where only
+/// positive values are kept; a linear axis's coordinate as it is.
+pub(super) fn plotted(points: &[[f64; 2]], (log_x, log_y): (bool, bool)) -> Vec<[f64; 2]> {
+    let on = |v: f64, log: bool| if log { v.log10() } else { v };
+    points
+        .iter()
+        .filter(|q| (!log_x || q[0] > 0.0) && (!log_y || q[1] > 0.0))
+        .map(|q| [on(q[0], log_x), on(q[1], log_y)])
+        .collect()
+}
+
 impl Failures {
     /// The curves the chart shows at `step` (a case's robust curves from step 2 on), with
     /// their colours: the first failing method orange, a second one amber, the robust
@@ -50,17 +61,7 @@ impl Failures {
                 name: s.id.label(lang).to_owned(),
                 color,
                 dash: if s.fails { Dash::Solid } else { Dash::Dashed },
-                points: s
-                    .points
-                    .iter()
-                    .filter(|q| (!log_x || q[0] > 0.0) && (!log_y || q[1] > 0.0))
-                    .map(|q| {
-                        [
-                            if log_x { q[0].log10() } else { q[0] },
-                            if log_y { q[1].log10() } else { q[1] },
-                        ]
-                    })
-                    .collect(),
+                points: plotted(&s.points, (log_x, log_y)),
             })
             .collect();
         Chart {

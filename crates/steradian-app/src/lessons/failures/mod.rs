@@ -238,17 +238,7 @@ impl Failures {
         with_legend(ui, &keys, |ui| {
             plot.show(ui, |p| {
                 for (s, colour) in &shown {
-                    let pts: Vec<[f64; 2]> = s
-                        .points
-                        .iter()
-                        .filter(|q| (!log_x || q[0] > 0.0) && (!log_y || q[1] > 0.0))
-                        .map(|q| {
-                            [
-                                if log_x { q[0].log10() } else { q[0] },
-                                if log_y { q[1].log10() } else { q[1] },
-                            ]
-                        })
-                        .collect();
+                    let pts = export::plotted(&s.points, (log_x, log_y));
                     p.line(
                         Line::new(s.id.label(cx.lang), PlotPoints::from(pts))
                             .color(*colour)
