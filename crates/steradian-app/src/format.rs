@@ -29,12 +29,43 @@ pub fn readout_text(name: &str, value: &steradian::Result<f64>, unit: &str) -> S
     }
 }
 
+/// `text` with the spaces that must not break a line made non-breaking (U+00A0): those
+/// inside parentheses ("(z = 0.7)" stays one piece) and the one before a trailing
+/// `unit` ("0.25 W/m²"). The words of a name and the spaces around its "=" still break.
+#[must_use]
+pub fn keep_together(text: &str, unit: &str) -> String {
+    let mut depth = 0usize;
+    let mut out: String = text
+        .chars()
+        .map(|c| match c {
+            '(' => {
+                depth += 1;
+                c
+            }
+            ')' => {
+                depth = depth.saturating_sub(1);
+                c
+            }
+            ' ' if depth > 0 => '\u{a0}',
+            _ => c,
+        })
+        .collect();
+    if !unit.is_empty()
+        && let Some(head) = out.strip_suffix(&format!(" {unit}"))
+    {
+        out = format!("{head}\u{a0}{unit}");
+    }
+    out
+}
+
 /// Shows one readout line (monospace, red when the core returned an error), wrapped at
-/// the panel's edge (at spaces: the line never runs past it), with the unit in the
+/// the panel's edge (at spaces outside parentheses, [`keep_together`]: the line never
+/// runs past it and no bracketed expression is cut), with the unit in the
 /// interface language ([`crate::i18n::Lang::unit`]). The line is also logged for the
 /// presentation view's readout strip ([`readout_log`]).
 pub fn readout(ui: &mut egui::Ui, name: &str, value: &steradian::Result<f64>, unit: &str) {
-    let text = readout_text(name, value, language(ui.ctx()).unit(unit));
+    let unit = language(ui.ctx()).unit(unit);
+    let text = readout_text(name, value, unit);
     let error = value.is_err();
     log_readout(
         ui.ctx(),
@@ -43,7 +74,7 @@ pub fn readout(ui: &mut egui::Ui, name: &str, value: &steradian::Result<f64>, un
             error,
         },
     );
-    let t = egui::RichText::new(text).monospace();
+    let t = egui::RichText::new(keep_together(&text, unit)).monospace();
     let t = if error {
         t.color(ui.visuals().error_fg_color)
     } else {
@@ -253,6 +284,31 @@ mod tests {
         assert_eq!(number(6.74e-4), "6.74000·10⁻⁴");
         assert_eq!(number(-1.5e7), "-1.50000·10⁷");
         assert_eq!(number(0.0), "0.000000");
+    }
+
+    #[test]
+    fn a_readout_keeps_its_brackets_and_its_unit_in_one_piece() {
+        let nb = '\u{a0}';
+        let t = keep_together("Lambert, unclipped (z = 0.700000) = 0.248677 W/m²", "W/m²");
+        assert_eq!(
+            t,
+            format!("Lambert, unclipped (z{nb}={nb}0.700000) = 0.248677{nb}W/m²"),
+            "only the bracket's spaces and the unit's"
+        );
+        assert_eq!(
+            keep_together("ω = 0.5 sr", ""),
+            "ω = 0.5 sr",
+            "no unit given"
+        );
+        assert_eq!(
+            keep_together("a (b (c d) e) f", ""),
+            format!("a (b{nb}(c{nb}d){nb}e) f")
+        );
+        assert_eq!(
+            keep_together("x) y (z", ""),
+            format!("x) y (z"),
+            "unbalanced"
+        );
     }
 
     #[test]

@@ -99,10 +99,10 @@ fn good_scene_is_applied_like_a_preset() {
     );
     // The readout is the core's solid angle of the loaded disk.
     let omega = steradian::solid_angle::of_shape(DVec3::ZERO, scene.emitters()[0].shape());
+    // (As shown: the unit joined to the value by a non-breaking space.)
+    let shown = steradian_app::format::keep_together(&readout_text("ω", &omega, "ср"), "ср");
     assert!(
-        h.query_all_by_label(&readout_text("ω", &omega, "ср"))
-            .next()
-            .is_some(),
+        h.query_all_by_label(&shown).next().is_some(),
         "ω readout of the loaded scene"
     );
     assert!(

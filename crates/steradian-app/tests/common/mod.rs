@@ -163,9 +163,20 @@ mod app {
     }
 
     /// Asserts that a label with exactly this text is shown.
+    /// As a readout shows `text`: with the non-breaking spaces of
+    /// `format::keep_together` (inside brackets and before a trailing unit).
     pub fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
+        let unit = text
+            .rsplit(' ')
+            .next()
+            .filter(|u| !u.is_empty() && u.chars().any(char::is_alphabetic) && !u.contains('='));
+        let shown = steradian_app::format::keep_together(text, unit.unwrap_or(""));
         assert!(
-            h.query_all_by_label(text).next().is_some(),
+            h.query_all_by_label(text).next().is_some()
+                || h.query_all_by_label(&shown).next().is_some()
+                || h.query_all_by_label(&steradian_app::format::keep_together(text, ""))
+                    .next()
+                    .is_some(),
             "expected a label {text:?} on screen"
         );
     }
