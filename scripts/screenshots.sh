@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Opens the desktop app in a real X window (Xvfb; software Vulkan via lavapipe) once per
-# lesson, saves a PNG of each, and checks that each PNG exists and is not blank.
+# lesson, saves a PNG of each, and checks that each PNG exists and is not blank. The
+# window is 1920x1080 at UI scale 1.6 (a hall's projector; SCALE and SIZE override).
 # Usage: scripts/screenshots.sh [OUT_DIR]   (default target/screenshots; STERADIAN_APP_BIN
 # names a binary to use instead of building the release one)
 # Needs: xvfb, mesa-vulkan-drivers, libvulkan1 (apt); builds the app in release.
@@ -20,7 +21,9 @@ else
 fi
 
 display=:$((90 + RANDOM % 9))
-Xvfb "$display" -screen 0 1280x800x24 >/dev/null 2>&1 &
+size=${SIZE:-1920x1080}
+scale=${SCALE:-1.6}
+Xvfb "$display" -screen 0 "${size}x24" >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill "$xvfb" 2>/dev/null || true' EXIT
 sleep 1
@@ -46,7 +49,8 @@ for id in "${lessons[@]}"; do
   log="$runtime/$id.log"
   rc=0
   DISPLAY=$display XDG_RUNTIME_DIR=$runtime timeout 300 "$bin" --fresh --lesson "$id" \
-    --screenshot "$png" "${extra[@]}" --size 1280x800 >"$log" 2>&1 || rc=$?
+    --screenshot "$png" "${extra[@]}" --size "$size" --scale "$scale" --lang en \
+    >"$log" 2>&1 || rc=$?
   if [ "$rc" -ne 0 ] || [ ! -s "$png" ]; then
     echo "FAIL $id: exit status $rc$([ "$rc" -eq 124 ] && echo ' (timed out)'): $(tail -n 1 "$log")"
     status=1

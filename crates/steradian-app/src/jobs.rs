@@ -59,8 +59,22 @@ pub enum Event {
 pub enum Mode {
     /// Worker threads (desktop only).
     Threads,
-    /// Time slices on the calling thread: `slice` of work per [`Race::poll`].
+    /// Time slices on the calling thread: at least `slice` of work per [`Race::poll`], more
+    /// when the page draws slowly ([`slice_length`]).
     Slices(Duration),
+}
+
+/// The longest slice of work one poll takes, however slowly the page draws.
+pub const MAX_SLICE: Duration = Duration::from_millis(100);
+
+/// The work time of the next slice: `base`, or the time spent outside the last slice
+/// (`outside`: the frame's layout and drawing, the browser's own work) when that is
+/// longer, at most [`MAX_SLICE`]. A page drawn at 60 frames a second keeps 8 ms slices;
+/// one that takes 0.5 s to draw a frame (software rendering) gives the run 100 ms of
+/// each frame instead of 8 ms, and a frame's own work still stays far below a second.
+#[must_use]
+pub fn slice_length(base: Duration, outside: Option<Duration>) -> Duration {
+    outside.map_or(base, |o| o.clamp(base, MAX_SLICE.max(base)))
 }
 
 impl Mode {
@@ -78,6 +92,8 @@ impl Mode {
 struct Sliced {
     jobs: Vec<Option<ConvergeJob>>,
     slice: Duration,
+    /// When the last slice ended (the time since is the frame's own).
+    last_end: Option<Instant>,
     next: usize,
     /// Events not yet reported (studies that could not be built).
     pending: Vec<Event>,
@@ -274,6 +290,7 @@ fn sliced(scene: &Scene, specs: &[Spec], slice: Duration) -> Sliced {
     Sliced {
         jobs,
         slice,
+        last_end: None,
         next: 0,
         pending,
     }
@@ -282,6 +299,7 @@ fn sliced(scene: &Scene, specs: &[Spec], slice: Duration) -> Sliced {
 impl Sliced {
     fn slice(&mut self) -> Vec<Event> {
         let t0 = Instant::now();
+        let budget = slice_length(self.slice, self.last_end.map(|e| t0.duration_since(e)));
         let mut events = std::mem::take(&mut self.pending);
         let n = self.jobs.len();
         // Round robin over the unfinished studies, so that every curve grows together.
@@ -317,10 +335,11 @@ impl Sliced {
                     }
                 }
             }
-            if t0.elapsed() >= self.slice {
+            if t0.elapsed() >= budget {
                 break;
             }
         }
+        self.last_end = Some(Instant::now());
         events
     }
 }
@@ -474,6 +493,32 @@ mod tests {
             }
         }
         rows
+    }
+
+    #[test]
+    fn slices_grow_with_a_slow_frame_up_to_the_cap() {
+        let ms = Duration::from_millis;
+        assert_eq!(slice_length(ms(8), None), ms(8), "the first slice");
+        assert_eq!(
+            slice_length(ms(8), Some(ms(5))),
+            ms(8),
+            "a fast page keeps the base"
+        );
+        assert_eq!(
+            slice_length(ms(8), Some(ms(40))),
+            ms(40),
+            "as long as the frame's own time"
+        );
+        assert_eq!(
+            slice_length(ms(8), Some(ms(600))),
+            MAX_SLICE,
+            "at most the cap"
+        );
+        assert_eq!(
+            slice_length(ms(300), Some(ms(600))),
+            ms(300),
+            "a base above the cap stays"
+        );
     }
 
     #[test]
