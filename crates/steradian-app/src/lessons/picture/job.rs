@@ -10,7 +10,8 @@
 //!
 //! On the desktop one worker thread takes the items in order (each item a few rows, which
 //! the core spreads over the rayon pool) and sends them over a channel, looking at a stop
-//! flag between items. On the web the items are done one row at a time in time slices on
+//! flag between items. On the web the items are done one row at a time in time slices (as
+//! long as the page's own time per frame, 8 to 100 ms: `jobs::slice_length`) on
 //! the UI thread. Every pixel of every pass is a pure function of (scene, floor, seed,
 //! pass, pixel), so both give the same bits.
 
@@ -204,8 +205,13 @@ const THREAD_CHUNK: usize = 8;
 const REPAINT_EVERY: Duration = Duration::from_millis(100);
 
 enum Runner {
-    /// Web: items of one row, done in slices of `slice` per poll.
-    Sliced { next: usize, slice: Duration },
+    /// Web: items of one row, done in slices of at least `slice` per poll, longer when the
+    /// page draws slowly (`jobs::slice_length`; `last_end`: when the last slice ended).
+    Sliced {
+        next: usize,
+        slice: Duration,
+        last_end: Option<Instant>,
+    },
     #[cfg(not(target_arch = "wasm32"))]
     Threaded {
         rx: mpsc::Receiver<Vec<Done>>,
@@ -279,7 +285,11 @@ impl Job {
         let total_items = spec.items(1);
         Self {
             spec,
-            runner: Runner::Sliced { next: 0, slice },
+            runner: Runner::Sliced {
+                next: 0,
+                slice,
+                last_end: None,
+            },
             done_items: 0,
             total_items,
             started: Instant::now(),
@@ -297,16 +307,23 @@ impl Job {
     /// of work (at least one row).
     pub fn poll(&mut self) -> Vec<Done> {
         let items: Vec<Vec<Done>> = match &mut self.runner {
-            Runner::Sliced { next, slice } => {
+            Runner::Sliced {
+                next,
+                slice,
+                last_end,
+            } => {
                 let t0 = Instant::now();
+                let budget =
+                    crate::jobs::slice_length(*slice, last_end.map(|e| t0.duration_since(e)));
                 let mut out = Vec::new();
                 while let Some((work, rows)) = self.spec.item(*next, 1) {
                     out.push(self.spec.compute(&work, rows));
                     *next += 1;
-                    if t0.elapsed() >= *slice {
+                    if t0.elapsed() >= budget {
                         break;
                     }
                 }
+                *last_end = Some(Instant::now());
                 out
             }
             #[cfg(not(target_arch = "wasm32"))]
