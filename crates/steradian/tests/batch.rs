@@ -10,19 +10,21 @@ use steradian::estimate::study::{Spec, converge_job};
 use steradian::sampling::points::PointSet;
 use steradian::scene::Scene;
 
-const BATCHED: [EstimatorKind; 6] = [
+const BATCHED: [EstimatorKind; 7] = [
     EstimatorKind::UniformHemisphere,
     EstimatorKind::CosineHemisphere,
     EstimatorKind::Area,
     EstimatorKind::AreaNoVisibility,
     EstimatorKind::SolidAngle,
     EstimatorKind::SphericalTriangleArvo,
+    EstimatorKind::Mis,
 ];
 
-/// Whether `kind` has a batched kernel for scene `name`: solid-angle sampling is batched
-/// for rectangles only (the tilted scene has a triangle: the scalar path runs).
+/// Whether `kind` has a batched kernel for scene `name`: solid-angle sampling and MIS
+/// (whose light samples are solid-angle ones) are batched for rectangles only (the tilted
+/// scene has a triangle: the scalar path runs).
 fn expect_batched(kind: EstimatorKind, name: &str) -> bool {
-    !(kind == EstimatorKind::SolidAngle && name == "tilted")
+    !(matches!(kind, EstimatorKind::SolidAngle | EstimatorKind::Mis) && name == "tilted")
 }
 
 fn blocker() -> Scene {
@@ -188,6 +190,7 @@ fn the_batched_path_is_unbiased_through_the_engine() {
             EstimatorKind::Area,
             EstimatorKind::SolidAngle,
             EstimatorKind::SphericalTriangleArvo,
+            EstimatorKind::Mis,
         ] {
             for seed in [1, 2] {
                 let spec = Spec {

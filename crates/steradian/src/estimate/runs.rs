@@ -48,6 +48,27 @@ pub trait SampleEstimator: Send + Sync {
     }
 }
 
+/// A batched kernel of an estimator (`estimate::batch`): a block of samples' contributions
+/// from their dimension-major points, as [`SampleEstimator::sample_block`].
+pub trait BlockKernel {
+    /// Writes `out.len()` contributions; returns the number of zero-pdf samples.
+    fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64;
+}
+
+/// [`SampleEstimator::sample_block`] of `est` by its batched `kernel` where it has one,
+/// else by the scalar path ([`scalar_block`]).
+pub fn block_or_scalar<E: SampleEstimator + ?Sized, K: BlockKernel>(
+    est: &E,
+    kernel: Option<&K>,
+    pts: &[[f64; 2]],
+    out: &mut [f64],
+) -> u64 {
+    match kernel {
+        Some(k) => k.sample_block(pts, out),
+        None => scalar_block(est, pts, out),
+    }
+}
+
 /// [`SampleEstimator::sample_block`] by the scalar path: [`SampleEstimator::sample`]
 /// per sample (the reference every batched kernel is tested against).
 pub fn scalar_block<E: SampleEstimator + ?Sized>(

@@ -75,17 +75,7 @@ impl HemisphereBlock {
             };
             let mut l = [0.0; 4];
             for e in &self.emitters {
-                let mut hit = e.polygon.inside(&d);
-                if !e.blockers.is_empty() {
-                    let t = e.polygon.depth(&d);
-                    for b in &e.blockers {
-                        let hb = b.inside(&d);
-                        let tb = b.depth(&d);
-                        for j in 0..4 {
-                            hit[j] &= !(hb[j] && tb[j] < t[j]);
-                        }
-                    }
-                }
+                let hit = e.polygon.seen(e.polygon.inside(&d), &d, &e.blockers);
                 for j in 0..4 {
                     l[j] += if hit[j] { e.radiance } else { 0.0 };
                 }
@@ -121,7 +111,7 @@ fn uniform(u: &[[f64; 2]; 4]) -> ([[f64; 4]; 3], [f64; 4]) {
 /// Four cosine directions (Shirley–Chiu concentric map, lifted) and cosθ / pdf = π
 /// (0 on the horizon, where the pdf is 0).
 #[inline]
-fn cosine(u: &[[f64; 2]; 4]) -> ([[f64; 4]; 3], [f64; 4]) {
+pub(super) fn cosine(u: &[[f64; 2]; 4]) -> ([[f64; 4]; 3], [f64; 4]) {
     let mut d = [[0.0; 4]; 3];
     let mut w = [0.0; 4];
     for j in 0..4 {

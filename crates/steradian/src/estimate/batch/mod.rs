@@ -29,6 +29,7 @@
 pub mod area;
 pub mod arvo;
 pub mod hemisphere;
+pub mod mis;
 pub mod rectangle;
 pub mod trig;
 
@@ -41,6 +42,24 @@ pub enum LightBlock {
     Rectangles(rectangle::RectangleBlock),
     /// Arvo's (1995) map over the fans of triangles of polygon emitters.
     Arvo(EmitterBlock<arvo::ArvoLanes>),
+}
+
+impl crate::estimate::runs::BlockKernel for LightBlock {
+    fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
+        Self::sample_block(self, pts, out)
+    }
+}
+
+impl crate::estimate::runs::BlockKernel for hemisphere::HemisphereBlock {
+    fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
+        Self::sample_block(self, pts, out)
+    }
+}
+
+impl crate::estimate::runs::BlockKernel for mis::MisBlock {
+    fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
+        Self::sample_block(self, pts, out)
+    }
 }
 
 impl LightBlock {
@@ -166,6 +185,25 @@ impl LocalPolygon {
             }
         }
         hit
+    }
+
+    /// Of the lanes whose direction meets the polygon (`inside`), those where none of
+    /// `blockers` is nearer along it: the polygon is seen there.
+    #[must_use]
+    #[inline]
+    pub fn seen(&self, inside: [bool; 4], d: &Lanes3, blockers: &[Self]) -> [bool; 4] {
+        let mut seen = inside;
+        if !blockers.is_empty() {
+            let t = self.depth(d);
+            for b in blockers {
+                let hb = b.inside(d);
+                let tb = b.depth(d);
+                for j in 0..4 {
+                    seen[j] &= !(hb[j] && tb[j] < t[j]);
+                }
+            }
+        }
+        seen
     }
 
     /// n·d per lane.

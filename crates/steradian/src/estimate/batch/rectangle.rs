@@ -50,10 +50,24 @@ impl RectangleLanes {
         })
     }
 
-    /// The contributions of four samples with points `u`.
+    /// Ω of the rectangle seen from P, sr (the map's pdf is 1/Ω).
+    #[must_use]
+    pub fn solid_angle(&self) -> f64 {
+        self.c[8]
+    }
+
+    /// The contributions of four samples with points `u`: Lₑ Ω max(0, cosθ) V.
     #[inline]
     #[must_use]
     pub fn lanes(&self, u: &[[f64; 2]; 4]) -> [f64; 4] {
+        self.cosines(u).map(|c| self.weight * c)
+    }
+
+    /// max(0, cosθ) · V of four samples' directions with points `u` (0 where a blocker
+    /// hides the rectangle along the direction).
+    #[inline]
+    #[must_use]
+    pub fn cosines(&self, u: &[[f64; 2]; 4]) -> [f64; 4] {
         let [x0, x1, y0, y1, z0, b0, b1, k, omega] = self.c;
         let z0sq = z0 * z0;
         // One step for all four lanes at a time (component arrays and selects, no
@@ -98,11 +112,7 @@ impl RectangleLanes {
             let (x, y) = (xl[j], yl[j]);
             let ci = n.x * x + n.y * y + n.z * z0;
             let r = (x * x + y * y + z0sq).sqrt();
-            v[j] = if ci > 0.0 {
-                self.weight * (ci / r)
-            } else {
-                0.0
-            };
+            v[j] = if ci > 0.0 { ci / r } else { 0.0 };
         }
         if !self.blockers.is_empty() {
             let [fx, fy, fz] = self.frame;

@@ -3,7 +3,7 @@
 use super::{Measure, SampleTrace, TraceEstimator, TracePart};
 use crate::estimate::batch::hemisphere::HemisphereBlock;
 use crate::estimate::prepared::PreparedScene;
-use crate::estimate::runs::{SampleEstimator, scalar_block};
+use crate::estimate::runs::{SampleEstimator, block_or_scalar};
 use crate::sampling::warps;
 use crate::sampling::{DirectionSample, Frame};
 
@@ -54,10 +54,7 @@ impl SampleEstimator for Hemisphere {
         Some(l * cos / s.pdf)
     }
     fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
-        match &self.batch {
-            Some(b) => b.sample_block(pts, out),
-            None => scalar_block(self, pts, out),
-        }
+        block_or_scalar(self, self.batch.as_ref(), pts, out)
     }
     fn batched(&self) -> bool {
         self.batch.is_some()

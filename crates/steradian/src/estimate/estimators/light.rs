@@ -6,7 +6,7 @@ use super::samplers::{LightSampler, SampledEmitter};
 use super::{Measure, SampleTrace, TraceEstimator, TracePart};
 use crate::estimate::batch::LightBlock;
 use crate::estimate::prepared::PreparedScene;
-use crate::estimate::runs::{SampleEstimator, scalar_block};
+use crate::estimate::runs::{SampleEstimator, block_or_scalar};
 use crate::geometry::{Receiver, Shape};
 use crate::radiometry::SkyModel;
 use crate::sampling::warps::{self, Cone};
@@ -184,10 +184,7 @@ impl SampleEstimator for LightEstimator {
         self.emitters.len() + self.sky.dims()
     }
     fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
-        match &self.batch {
-            Some(b) => b.sample_block(pts, out),
-            None => scalar_block(self, pts, out),
-        }
+        block_or_scalar(self, self.batch.as_ref(), pts, out)
     }
     fn batched(&self) -> bool {
         self.batch.is_some()

@@ -8,18 +8,27 @@
 //! hidden direction is a zero of fₑ, not a change of weights, and the sum stays unbiased.
 use super::light::{LightEstimator, SkySampler};
 use super::samplers::LightSampler;
-use crate::estimate::runs::SampleEstimator;
+use crate::estimate::batch::mis::MisBlock;
+use crate::estimate::runs::{SampleEstimator, block_or_scalar};
 use crate::sampling::warps;
 use std::f64::consts::PI;
 
 /// The MIS estimator over the light estimator's samplers.
 pub(super) struct MisEstimator {
     pub(super) light: LightEstimator,
+    /// The batched kernel of the same estimator, where one applies (`batch::mis`).
+    pub(super) batch: Option<MisBlock>,
 }
 
 impl SampleEstimator for MisEstimator {
     fn dims(&self) -> usize {
         1 + self.light.emitters.len() + usize::from(matches!(self.light.sky, SkySampler::Cap(_)))
+    }
+    fn sample_block(&self, pts: &[[f64; 2]], out: &mut [f64]) -> u64 {
+        block_or_scalar(self, self.batch.as_ref(), pts, out)
+    }
+    fn batched(&self) -> bool {
+        self.batch.is_some()
     }
     fn sample(&self, u: &[[f64; 2]]) -> Option<f64> {
         let light = &self.light;

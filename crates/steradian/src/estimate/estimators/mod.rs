@@ -27,12 +27,13 @@ mod samplers;
 pub use kind::EstimatorKind;
 pub use quadrature::build_quadrature;
 
+use super::batch::EmitterBlock;
 use super::batch::LightBlock;
 use super::batch::area::AreaBlock;
 use super::batch::arvo::ArvoLanes;
 use super::batch::hemisphere::{HemisphereBlock, HemisphereWarp};
+use super::batch::mis::{MisBlock, MisEmitter};
 use super::batch::rectangle::{RectangleBlock, RectangleLanes};
-use super::batch::{EmitterBlock, EmitterLanes};
 use super::prepared::PreparedScene;
 use super::runs::SampleEstimator;
 use crate::error::{Error, Result};
@@ -189,20 +190,23 @@ fn build(kind: EstimatorKind, scene: &Scene) -> Result<Built> {
             projected_sampler(&receiver, e.shape()).map(|s| s.unwrap_or(LightSampler::Nothing))
         })
         .map(Built::Light),
-        EstimatorKind::Mis => light(&solid_angle).map(|light| Built::Mis(MisEstimator { light })),
+        EstimatorKind::Mis => light(&solid_angle).map(|light| {
+            let batch = mis_block(&light);
+            Built::Mis(MisEstimator { light, batch })
+        }),
         EstimatorKind::QuadratureMidpoint | EstimatorKind::QuadratureGauss => Err(
             Error::not_applicable(kind.name(), "a deterministic rule: use build_quadrature"),
         ),
     }
 }
 
-/// A batched direction kernel of `l` (`batch::EmitterBlock`) when every emitter that sends
-/// light to P has a sampler `lanes` makes a kernel of, and there is no sky (`None`
-/// otherwise: the scalar path).
-fn emitter_block<L: EmitterLanes>(
+/// The per-emitter parts of a batched direction kernel of `l`: `part(dimension, sampler,
+/// emitter)` for every emitter that sends light to P, when each has a sampler `part`
+/// makes a kernel of and there is no sky (`None` otherwise: the scalar path).
+fn emitter_parts<L>(
     l: &LightEstimator,
-    lanes: impl Fn(&DirectionSampler, &SampledEmitter) -> Option<L>,
-) -> Option<EmitterBlock<L>> {
+    part: impl Fn(usize, &DirectionSampler, &SampledEmitter) -> Option<L>,
+) -> Option<Vec<(usize, L)>> {
     if !matches!(l.sky, SkySampler::None) {
         return None;
     }
@@ -215,35 +219,57 @@ fn emitter_block<L: EmitterLanes>(
             LightSampler::Direction {
                 sampler,
                 test_hit: false,
-            } => parts.push((d, lanes(sampler, e)?)),
+            } => parts.push((d, part(d, sampler, e)?)),
             LightSampler::Nothing => {}
             LightSampler::Direction { .. } | LightSampler::Area(_) => return None,
         }
     }
-    Some(EmitterBlock::new(l.emitters.len(), parts))
+    Some(parts)
 }
 
 /// The batched solid-angle kernel of `l`: every lit emitter a rectangle sampled by
 /// Ureña's map.
 fn rectangle_block(l: &LightEstimator) -> Option<RectangleBlock> {
     let n = l.receiver.normal();
-    emitter_block(l, |s, e| match s {
+    let parts = emitter_parts(l, |_, s, e| match s {
         DirectionSampler::Rectangle(r) => RectangleLanes::new(r, &e.emitter, n),
         _ => None,
-    })
+    })?;
+    Some(EmitterBlock::new(l.emitters.len(), parts))
 }
 
 /// The batched Arvo kernel of `l`: every lit emitter a polygon fan the kernel can take
 /// (`batch::arvo`).
 fn arvo_block(l: &LightEstimator) -> Option<EmitterBlock<ArvoLanes>> {
     let (p, n) = (l.receiver.point(), l.receiver.normal());
-    emitter_block(l, |s, e| match s {
+    let parts = emitter_parts(l, |_, s, e| match s {
         DirectionSampler::Polygon {
             sampler,
             arvo: true,
         } => ArvoLanes::new(sampler, &e.emitter, p, n),
         _ => None,
-    })
+    })?;
+    Some(EmitterBlock::new(l.emitters.len(), parts))
+}
+
+/// The batched MIS kernel of `l` (`batch::mis`): every lit emitter a rectangle sampled by
+/// Ureña's map; its own sample reads dimension 1 + its index (0: the cosine sample).
+fn mis_block(l: &LightEstimator) -> Option<MisBlock> {
+    let n = l.receiver.normal();
+    let parts = emitter_parts(l, |d, s, e| match s {
+        DirectionSampler::Rectangle(r) => MisEmitter::new(
+            1 + d,
+            (&e.emitter.hit, &e.emitter.blockers),
+            &l.frame,
+            e.emitter.emitter.radiance(),
+            RectangleLanes::new(r, &e.emitter, n)?,
+        ),
+        _ => None,
+    })?;
+    Some(MisBlock::new(
+        1 + l.emitters.len(),
+        parts.into_iter().map(|(_, m)| m).collect(),
+    ))
 }
 
 /// Builds estimator `kind` for `scene` as a sample estimator (the engine attaches its
