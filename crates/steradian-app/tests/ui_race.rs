@@ -138,23 +138,7 @@ fn assert_svg_export(
     h.get_by_label("Графики SVG").click_accesskit();
     h.run();
     let svg = std::fs::read_to_string(dir.join("estimator_race.svg")).unwrap();
-    let mut reader = quick_xml::Reader::from_str(&svg);
-    let mut lines = Vec::new();
-    loop {
-        match reader.read_event().expect("well-formed SVG") {
-            quick_xml::events::Event::Eof => break,
-            quick_xml::events::Event::Empty(e) if e.name().as_ref() == b"polyline" => {
-                let points = e.try_get_attribute("points").unwrap().map_or(0, |a| {
-                    a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                        .unwrap()
-                        .split(' ')
-                        .count()
-                });
-                lines.push(points);
-            }
-            _ => {}
-        }
-    }
+    let lines = gpu::svg_polyline_lengths(&svg);
     // A study whose every RMSE is 0 (exact) has no point on log axes and no polyline.
     let drawn: Vec<usize> = studies
         .iter()

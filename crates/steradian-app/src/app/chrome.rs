@@ -82,9 +82,18 @@ impl SteradianApp {
                 {
                     self.export_png(ui.ctx());
                 }
+                #[cfg(not(target_arch = "wasm32"))]
+                if ui
+                    .button(lang.tr("Графики урока (SVG)", "Charts of the lesson (SVG)"))
+                    .clicked()
+                {
+                    let light = !ui.visuals().dark_mode;
+                    self.export_svg(light);
+                }
                 ui.horizontal(|ui| {
-                    ui.label(lang.tr("Папка:", "Folder:"));
-                    ui.text_edit_singleline(&mut self.settings.export_dir);
+                    let l = ui.label(lang.tr("Папка:", "Folder:"));
+                    ui.text_edit_singleline(&mut self.settings.export_dir)
+                        .labelled_by(l.id);
                 });
             });
             ui.menu_button(lang.tr("Урок", "Lesson"), |ui| {

@@ -147,6 +147,30 @@ impl SteradianApp {
         });
     }
 
+    /// Writes the open lesson's 2-D charts at its step as `<lesson id>.svg` in the export
+    /// folder (desktop), on a light background when the light theme is on.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub(super) fn export_svg(&mut self, light: bool) {
+        let lang = self.settings.lang;
+        let charts = self.lesson().charts(lang, self.step());
+        if charts.is_empty() {
+            self.messages.push(
+                lang.tr("у этого шага нет графиков", "this step has no charts")
+                    .into(),
+            );
+            return;
+        }
+        let svg = crate::svg::charts_svg(&charts, light);
+        let name = format!("{}.svg", self.lesson().id());
+        match crate::exports::file_in(&self.settings.export_dir, &name) {
+            Ok(path) => match std::fs::write(&path, svg) {
+                Ok(()) => self.messages.push(format!("saved {}", path.display())),
+                Err(e) => self.messages.push(format!("{}: {e}", path.display())),
+            },
+            Err(e) => self.messages.push(e),
+        }
+    }
+
     pub(super) fn export_png(&mut self, ctx: &egui::Context) {
         let name = format!("steradian-{}-{}.png", self.lesson().id(), self.frames);
         match crate::exports::file_in(&self.settings.export_dir, &name) {

@@ -267,6 +267,42 @@ impl Lesson for SmallPatch {
         ui.add(egui::Slider::new(&mut self.tilt_deg, 0.0..=85.0).text("θ, °"));
     }
 
+    /// The error chart once step 3 shows it: |relative error| of dA cosθ/r² against s/r,
+    /// with the (s/r)² guide.
+    fn charts(&self, lang: crate::i18n::Lang, step: usize) -> Vec<crate::svg::Chart> {
+        use crate::svg::{Chart, Dash, Series};
+        let curve = self.curve();
+        let Some(first) = curve.first().copied().filter(|_| step >= 2) else {
+            return Vec::new();
+        };
+        vec![Chart {
+            title: lang
+                .tr(
+                    "Ошибка dA cosθ / r² против s/r",
+                    "Error of dA cosθ / r² against s/r",
+                )
+                .to_owned(),
+            x_label: "s/r".into(),
+            y_label: lang.tr("|отн. ошибка|", "|relative error|").into(),
+            series: vec![
+                Series {
+                    name: "|dA cosθ / r² − ω| / ω".into(),
+                    color: Color32::from_rgb(255, 140, 30),
+                    dash: Dash::Solid,
+                    points: curve,
+                },
+                Series {
+                    name: "(s/r)²".into(),
+                    color: Color32::GRAY,
+                    dash: Dash::Dashed,
+                    points: vec![first, [0.3, first[1] + 2.0 * (0.3 - first[0])]],
+                },
+            ],
+            linear_x: false,
+            linear_y: false,
+        }]
+    }
+
     fn saved(&mut self) -> Option<&mut dyn Saved> {
         Some(self)
     }

@@ -163,6 +163,35 @@ mod app {
     }
 
     /// Asserts that a label with exactly this text is shown.
+    /// The number of points of each `<polyline>` of an SVG document, in order (the
+    /// document must be well-formed XML).
+    ///
+    /// # Panics
+    /// When the document is not well formed or a polyline has no readable points.
+    pub fn svg_polyline_lengths(svg: &str) -> Vec<usize> {
+        let mut reader = quick_xml::Reader::from_str(svg);
+        let mut lines = Vec::new();
+        loop {
+            match reader.read_event().expect("well-formed SVG") {
+                quick_xml::events::Event::Eof => break,
+                quick_xml::events::Event::Empty(e) if e.name().as_ref() == b"polyline" => {
+                    let n = e
+                        .try_get_attribute("points")
+                        .expect("attribute")
+                        .map_or(0, |a| {
+                            a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                                .expect("value")
+                                .split(' ')
+                                .count()
+                        });
+                    lines.push(n);
+                }
+                _ => {}
+            }
+        }
+        lines
+    }
+
     /// As a readout shows `text`: with the non-breaking spaces of
     /// `format::keep_together` (inside brackets and before a trailing unit).
     pub fn assert_label(h: &Harness<'_, SteradianApp>, text: &str) {
@@ -209,4 +238,5 @@ mod app {
 #[allow(unused_imports)]
 pub use app::{
     MemStorage, app, app_launch, app_sized, app_unrun, app_with, assert_label, load_preset,
+    svg_polyline_lengths,
 };

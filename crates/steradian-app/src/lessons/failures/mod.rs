@@ -418,4 +418,12 @@ impl Lesson for Failures {
     fn has_run(&self) -> bool {
         self.job.is_some()
     }
+    fn charts(&self, lang: Lang, step: usize) -> Vec<crate::svg::Chart> {
+        let c = self.svg_chart(lang, step);
+        if c.series.iter().all(|s| s.points.is_empty()) {
+            Vec::new()
+        } else {
+            vec![c]
+        }
+    }
 }

@@ -210,7 +210,6 @@ impl EstimatorRace {
     /// The error charts as data for an SVG export (`crate::svg`): RMSE against N with
     /// the N^-1/2 guide, and RMSE against compute time; one series per study, in its
     /// colour and its point set's dash.
-    #[cfg(not(target_arch = "wasm32"))]
     pub(super) fn svg_charts(&self, lang: Lang) -> Vec<crate::svg::Chart> {
         use crate::svg::{Chart, Dash, Series};
         let dash = |points: &str| match points {

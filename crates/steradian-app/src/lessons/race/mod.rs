@@ -524,6 +524,13 @@ impl Lesson for EstimatorRace {
         self.export_controls(ui, lang);
     }
 
+    fn charts(&self, lang: crate::i18n::Lang, _step: usize) -> Vec<crate::svg::Chart> {
+        if self.studies.iter().all(|s| s.rows.is_empty()) {
+            return Vec::new();
+        }
+        self.svg_charts(lang)
+    }
+
     fn saved(&mut self) -> Option<&mut dyn Saved> {
         Some(&mut self.config)
     }

@@ -374,6 +374,49 @@ impl Lesson for Visibility {
     }
 
     /// Sampling starts with step 3 (directions).
+    /// The convergence chart once step 6 shows it: |relative error| against N per
+    /// estimator, and the sum-of-the-parts bias as a flat line.
+    fn charts(&self, lang: Lang, step: usize) -> Vec<crate::svg::Chart> {
+        use crate::svg::{Chart, Dash, Series};
+        let Some(run) = self.run.run().filter(|_| step >= 5) else {
+            return Vec::new();
+        };
+        let mut series: Vec<Series> = run
+            .methods
+            .iter()
+            .enumerate()
+            .map(|(i, m)| Series {
+                name: method_name(KINDS[i], lang).to_owned(),
+                color: COLORS[i],
+                dash: Dash::Solid,
+                points: m.history.clone(),
+            })
+            .collect();
+        if series.iter().all(|s| s.points.is_empty()) {
+            return Vec::new();
+        }
+        if let Ok(x) = &run.exact
+            && x.e > 0.0
+            && (x.sum_of_parts - x.e).abs() > 1e-12 * x.e
+        {
+            let b = ((x.sum_of_parts - x.e) / x.e).abs().log10();
+            let end = (self.settings.samples.max(2) as f64).log10();
+            series.push(Series {
+                name: lang.tr("сумма частей", "sum of the parts").to_owned(),
+                color: COLORS[2].gamma_multiply(0.6),
+                dash: Dash::Dashed,
+                points: vec![[0.0, b], [end, b]],
+            });
+        }
+        vec![Chart {
+            title: lang.tr("Ошибка против N", "Error against N").to_owned(),
+            x_label: "N".into(),
+            y_label: lang.tr("|отн. ошибка|", "|relative error|").into(),
+            series,
+            linear_x: false,
+            linear_y: false,
+        }]
+    }
     fn run_from_step(&self) -> Option<usize> {
         Some(2)
     }
