@@ -1,6 +1,7 @@
-//! UI test of the File menu's "Charts of the lesson (SVG)": the small-patch lesson's error
-//! chart written from the core's values (one point per s/r where the small-patch form
-//! errs, the (s/r)² guide), and a lesson with no chart writes nothing and says so.
+//! UI tests of the File menu's "Charts of the lesson (SVG)": the small-patch lesson's and
+//! the (θ, φ) lesson's error charts written from the core's values (a point per s/r where
+//! the small-patch form errs, with the (s/r)² guide; a point per level of the core's grid
+//! study), and a lesson with no chart writes nothing and says so.
 
 mod common;
 use common as gpu;
@@ -8,26 +9,40 @@ use common as gpu;
 use egui_kittest::kittest::Queryable as _;
 use steradian_app::Options;
 
-#[test]
-fn the_file_menu_writes_the_lessons_charts_as_svg() {
+/// Opens `lesson` at `step`, exports its charts from the File menu into a fresh folder
+/// and returns the harness and the SVG written (`None`: no GPU outside CI).
+fn export_charts(
+    test: &str,
+    lesson: &str,
+    step: usize,
+) -> Option<(
+    egui_kittest::Harness<'static, steradian_app::SteradianApp>,
+    String,
+)> {
     let options = Options {
-        lesson: Some("small_patch".to_owned()),
+        lesson: Some(lesson.to_owned()),
         fresh: true,
-        step: Some(2),
+        step: Some(step),
         ..Options::default()
     };
-    let Some(mut h) = gpu::app_with("charts_svg", options) else {
-        return;
-    };
-    let dir = std::env::temp_dir().join(format!("steradian_charts_{}", std::process::id()));
+    let mut h = gpu::app_with(test, options)?;
+    let dir = std::env::temp_dir().join(format!("steradian_{test}_{}", std::process::id()));
     h.state_mut().settings.export_dir = dir.display().to_string();
     h.run();
     h.get_by_label("Файл").click();
     h.run();
     h.get_by_label("Графики урока (SVG)").click_accesskit();
     h.run();
-    let svg = std::fs::read_to_string(dir.join("small_patch.svg")).expect("written");
+    let svg = std::fs::read_to_string(dir.join(format!("{lesson}.svg"))).expect("written");
     std::fs::remove_dir_all(&dir).ok();
+    Some((h, svg))
+}
+
+#[test]
+fn the_file_menu_writes_the_lessons_charts_as_svg() {
+    let Some((mut h, svg)) = export_charts("charts_svg", "small_patch", 2) else {
+        return;
+    };
     let lines = gpu::svg_polyline_lengths(&svg);
     // The lesson's square (side 0.8, r = 2, θ = 30°) at 61 ratios s/r from 10⁻² to 10^0.3,
     // by the core: every ratio where the small-patch form is not exact is a point.
@@ -51,11 +66,41 @@ fn the_file_menu_writes_the_lessons_charts_as_svg() {
     }
     h.get_by_label("Графики урока (SVG)").click_accesskit();
     h.run();
-    assert!(!dir.join("plane_angle.svg").exists(), "nothing written");
+    assert!(
+        h.query_all_by_label_contains("plane_angle.svg")
+            .next()
+            .is_none(),
+        "nothing written"
+    );
     assert!(
         h.query_all_by_label_contains("нет графиков")
             .next()
             .is_some(),
         "the status line says why"
+    );
+}
+
+/// Lesson 7's error chart: three curves (midpoint with and without sinθ, Gauss–Legendre),
+/// each with a point per level of the core's convergence study where its error is not 0.
+#[test]
+fn the_theta_phi_lesson_exports_its_error_chart() {
+    let Some((_, svg)) = export_charts("theta_phi_svg", "theta_phi", 2) else {
+        return;
+    };
+    let levels = steradian::estimate::quadrature::theta_phi_convergence(
+        1.0,
+        steradian_app::lessons::PLOT_MAX_N_THETA,
+    )
+    .expect("the core's levels");
+    let count = |f: fn(&steradian::estimate::quadrature::ThetaPhiLevel) -> f64| {
+        levels.iter().filter(|l| f(l) > 0.0).count()
+    };
+    assert_eq!(
+        gpu::svg_polyline_lengths(&svg),
+        [
+            count(|l| l.midpoint),
+            count(|l| l.naive),
+            count(|l| l.gauss)
+        ]
     );
 }

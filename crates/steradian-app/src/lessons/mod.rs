@@ -42,7 +42,7 @@ pub use rectangle_light::RectangleLight;
 pub use small_patch::SmallPatch;
 pub use solid_angle::SolidAngle;
 pub use spherical_patch::SphericalPatch;
-pub use theta_phi::ThetaPhi;
+pub use theta_phi::{PLOT_MAX_N_THETA, ThetaPhi};
 pub use visibility::Visibility;
 
 /// What a lesson gets from the app each frame.

@@ -352,6 +352,15 @@ impl Lesson for ThetaPhi {
         self.cache = Some(cache);
     }
 
+    /// The error chart once step 3 shows it.
+    fn charts(&self, lang: crate::i18n::Lang, step: usize) -> Vec<crate::svg::Chart> {
+        if step >= 2 {
+            self.error_chart(lang)
+        } else {
+            Vec::new()
+        }
+    }
+
     fn controls(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let lang = cx.lang;
         let (grid, naive) = {

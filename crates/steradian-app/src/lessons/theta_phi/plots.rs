@@ -113,13 +113,7 @@ impl ThetaPhi {
         cx: Cx,
     ) {
         let lw = crate::lessons::common::plot_width(ui);
-        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
-            levels
-                .iter()
-                .filter(|l| f(l) > 0.0)
-                .map(|l| [(l.cells as f64).log10(), f(l).log10()])
-                .collect()
-        };
+        let pts = |f: fn(&ThetaPhiLevel) -> f64| level_points(levels, f);
         let (blue, orange, green) = (
             Color32::from_rgb(90, 180, 255),
             Color32::from_rgb(255, 110, 60),
@@ -174,4 +168,59 @@ impl ThetaPhi {
                 .rect
         });
     }
+
+    /// The error chart as data for the SVG export: |error| against the number of cells
+    /// for the midpoint rule with and without sinθ and Gauss–Legendre (from the cache's
+    /// levels, the core's); empty before the levels are computed.
+    pub(super) fn error_chart(&self, lang: crate::i18n::Lang) -> Vec<crate::svg::Chart> {
+        use crate::svg::{Chart, Dash, Series};
+        let Some(Ok(levels)) = self.cache.as_ref().map(|c| &c.levels) else {
+            return Vec::new();
+        };
+        let pts = |f: fn(&ThetaPhiLevel) -> f64| level_points(levels, f);
+        let series = |name: &str, color, points| Series {
+            name: name.to_owned(),
+            color,
+            dash: Dash::Solid,
+            points,
+        };
+        vec![Chart {
+            title: lang
+                .tr(
+                    "Ошибка сумм против числа ячеек",
+                    "Error of the sums against the cells",
+                )
+                .to_owned(),
+            x_label: lang.tr("число ячеек", "number of cells").to_owned(),
+            y_label: lang.tr("|ошибка|, Вт/м²", "|error|, W/m²").to_owned(),
+            series: vec![
+                series(
+                    lang.tr("средние точки с sinθ", "midpoint with sinθ"),
+                    Color32::from_rgb(90, 180, 255),
+                    pts(|l| l.midpoint),
+                ),
+                series(
+                    lang.tr("без sinθ", "sinθ forgotten"),
+                    Color32::from_rgb(255, 110, 60),
+                    pts(|l| l.naive),
+                ),
+                series(
+                    "Gauss–Legendre",
+                    Color32::from_rgb(120, 220, 120),
+                    pts(|l| l.gauss),
+                ),
+            ],
+            linear_x: false,
+            linear_y: false,
+        }]
+    }
+}
+
+/// (log₁₀ cells, log₁₀ f) of the levels where f > 0 (a log-log curve of the grid study).
+fn level_points(levels: &[ThetaPhiLevel], f: fn(&ThetaPhiLevel) -> f64) -> Vec<[f64; 2]> {
+    levels
+        .iter()
+        .filter(|l| f(l) > 0.0)
+        .map(|l| [(l.cells as f64).log10(), f(l).log10()])
+        .collect()
 }
