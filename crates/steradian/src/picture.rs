@@ -219,9 +219,8 @@ fn pixel_scene(
     (width, height): (usize, usize),
 ) -> Result<Scene> {
     let p = floor.pixel_point(i, j, width, height);
-    let receiver = Receiver::new(p, floor.normal).map_err(|e| pixel_error(e, i, j))?;
-    Scene::new(receiver, scene.sky().copied(), scene.emitters().to_vec())
-        .and_then(|s| s.with_occluders(scene.occluders().to_vec()))
+    Receiver::new(p, floor.normal)
+        .and_then(|receiver| scene.with_receiver(receiver))
         .map_err(|e| pixel_error(e, i, j))
 }
 

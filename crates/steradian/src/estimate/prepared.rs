@@ -314,17 +314,21 @@ impl PreparedScene {
         // Every shape with its ray test and cone; shapes wholly below the horizon hide
         // nothing that counts (directions there contribute 0).
         let upper = (n, FRAC_PI_2);
+        // The ray tests `unoccluded` made, in the same order (emitters, then occluders).
+        let tests = s.emitters.iter().map(|e| &e.hit).chain(&s.occluders);
         let shapes: Vec<(usize, HitTest, (DVec3, f64))> = scene
             .emitters()
             .iter()
             .map(Emitter::shape)
             .chain(scene.occluders())
+            .zip(tests)
             .enumerate()
-            .filter_map(|(i, shape)| {
-                let hit = HitTest::new(p, shape);
+            .filter_map(|(i, (shape, hit))| {
+                if matches!(hit, HitTest::Never) {
+                    return None;
+                }
                 let cone = hit.bounding_cone(p, shape);
-                (!matches!(hit, HitTest::Never) && cones_overlap(cone, upper))
-                    .then_some((i, hit, cone))
+                cones_overlap(cone, upper).then(|| (i, hit.clone(), cone))
             })
             .collect();
         let cone_of = |i: usize| shapes.iter().find(|(j, ..)| *j == i).map(|(_, _, c)| *c);

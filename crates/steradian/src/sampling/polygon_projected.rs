@@ -389,14 +389,13 @@ impl ProjectedPolygon {
                 phi1,
                 wedges: None,
             } => {
-                let phi = wedges::solve_azimuth(
+                let (phi, lo, hi) = wedges::solve_azimuth(
                     |phi| self.marginal(*reference, phi),
                     u[0] * self.e_dirs,
                     (*phi0, *phi1),
                     0.5 * (*phi0 + *phi1),
-                    100,
+                    (100, 0.0),
                 );
-                let (_, lo, hi) = self.marginal(*reference, phi);
                 let r2 = (lo + u[1] * (hi - lo)).clamp(0.0, 1.0);
                 let (dir, _) = Self::meridian(*reference, phi);
                 let r = r2.sqrt();

@@ -28,6 +28,8 @@ pub(super) struct Edge {
     mz: f64,
     /// ψ relative to the map's reference azimuth.
     psi: f64,
+    /// (cos ψ, sin ψ).
+    cs: (f64, f64),
 }
 
 impl Edge {
@@ -41,13 +43,24 @@ impl Edge {
         } else {
             (s * m.y).atan2_p(s * m.x) - reference
         };
-        Some(Self { mz: m.z.abs(), psi })
+        let (sp, cp) = psi.sin_cos_p();
+        Some(Self {
+            mz: m.z.abs(),
+            psi,
+            cs: (cp, sp),
+        })
     }
 
     /// (cos χ, sin χ) at relative azimuth φ.
     fn chi(self, phi: f64) -> (f64, f64) {
-        let (s, c) = (phi - self.psi).sin_cos_p();
-        (c, s)
+        self.chi_of(phi.sin_cos_p())
+    }
+
+    /// (cos χ, sin χ) from φ's (sin φ, cos φ): χ = φ − ψ by the difference formulas
+    /// (absolute error a few ulps), so that one sin-cos serves both edges of a wedge.
+    fn chi_of(self, (s, c): (f64, f64)) -> (f64, f64) {
+        let (cp, sp) = self.cs;
+        (c * cp + s * sp, s * cp - c * sp)
     }
 
     /// r² of the edge's great circle at the angle with (cos χ, sin χ) = (c, s).
@@ -85,7 +98,8 @@ struct Wedge {
 impl Wedge {
     /// F(φ) − F(φ0) and (r_in², r_out²) at φ in the wedge.
     fn eval(&self, phi: f64) -> (f64, f64, f64) {
-        let (ci, co) = (self.inner.chi(phi), self.outer.chi(phi));
+        let sc = phi.sin_cos_p();
+        let (ci, co) = (self.inner.chi_of(sc), self.outer.chi_of(sc));
         let d = phi - self.phi0;
         let g = self.outer.area(self.at0[1], co, d) - self.inner.area(self.at0[0], ci, d);
         (g, self.inner.r2(ci), self.outer.r2(co))
@@ -167,8 +181,9 @@ impl Wedges {
         } else {
             a
         };
-        let phi = solve_azimuth(|phi| w.eval(phi), t, (a, b), start, 64);
-        let (_, ri, ro) = w.eval(phi);
+        // F's rounding: a few ulps of the wedge's mass and what came before it.
+        let ftol = 4.0 * f64::EPSILON * (w.before + w.mass);
+        let (phi, ri, ro) = solve_azimuth(|phi| w.eval(phi), t, (a, b), start, (64, ftol));
         (phi, ri, ro.max(ri))
     }
 
@@ -189,20 +204,25 @@ impl Wedges {
 }
 
 /// The azimuth φ in [a, b] where the increasing marginal F reaches `target`, with
-/// `eval(φ) = (F(φ), r_in², r_out²)` and F′ = ½(r_out² − r_in²): Newton's method from
-/// `start` with a bisection safeguard, at most `steps` steps, stopping once a step moves
-/// φ by under 1e-15 (relative) or the bracket is that narrow.
+/// `eval(φ) = (F(φ), r_in², r_out²)` and F′ = ½(r_out² − r_in²), returned with the radii
+/// there: Newton's method from `start` with a bisection safeguard, at most `steps` steps.
+/// It stops at the first φ with |F(φ) − target| ≤ `ftol` (F matched to its own rounding:
+/// a finer φ changes no digit of u), or once a step moves φ by under 1e-15 (relative) or
+/// the bracket is that narrow (where F's rounding exceeds `ftol`).
 pub(super) fn solve_azimuth(
     eval: impl Fn(f64) -> (f64, f64, f64),
     target: f64,
     (mut a, mut b): (f64, f64),
     start: f64,
-    steps: u32,
-) -> f64 {
+    (steps, ftol): (u32, f64),
+) -> (f64, f64, f64) {
     let mut phi = start;
     for _ in 0..steps {
         let (f, lo, hi) = eval(phi);
         let err = f - target;
+        if err.abs() <= ftol {
+            return (phi, lo, hi);
+        }
         if err > 0.0 {
             b = phi;
         } else {
@@ -223,7 +243,8 @@ pub(super) fn solve_azimuth(
             break;
         }
     }
-    phi
+    let (_, lo, hi) = eval(phi);
+    (phi, lo, hi)
 }
 
 #[cfg(test)]

@@ -53,13 +53,13 @@ pub use read::MAX_SCENE_BYTES;
 mod tests;
 mod write;
 
-use crate::error::{Result, finite_result};
+use crate::error::{Error, Result, finite_result};
 use crate::geometry::{Disk, Receiver, Rectangle, Shape, ShapeKind};
 use crate::radiometry::{self, Emitter, Sky, SkyModel};
 use crate::solid_angle;
 use crate::visibility;
 use glam::DVec3;
-use read::check_placement;
+use read::{check_placement, placement_fault};
 
 /// A validated scene: a one-sided receiver, an optional sky and emitters in file order.
 ///
@@ -280,6 +280,51 @@ impl Scene {
             self.occluder_normals.push(n);
         }
         Ok(self)
+    }
+
+    /// The same scene seen from another receiver (its title, shapes, radiances and sky
+    /// kept): what [`Scene::new`] then [`Scene::with_occluders`] build from this scene's
+    /// parts and `receiver`, with the same checks of the receiver against every shape, but
+    /// without rebuilding the shapes, as a picture does for each of its pixels.
+    ///
+    /// ```
+    /// use steradian::prelude::*;
+    /// // The unit square seen from (0.3, 0, 0): as the scene built anew there.
+    /// let r = Receiver::new(DVec3::new(0.3, 0.0, 0.0), DVec3::Z)?;
+    /// let moved = Scene::unit_square().with_receiver(r)?;
+    /// let built = Scene::new(r, None, Scene::unit_square().emitters().to_vec())?;
+    /// assert_eq!(moved.evaluate()?.irradiance, built.evaluate()?.irradiance);
+    /// // A receiver in the lamp's plane, inside it, is refused as by Scene::new.
+    /// let on = Receiver::new(DVec3::new(0.0, 0.0, 1.0), DVec3::Z)?;
+    /// let e = Scene::unit_square().with_receiver(on).unwrap_err();
+    /// assert_eq!(e.to_string(), "emitter[0]: receiver lies on the emitter");
+    /// # Ok::<(), steradian::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Scene::new`] and [`Scene::with_occluders`]: `emitter[i]: receiver lies on the
+    /// emitter`, `emitter[i]: receiver is inside the sphere`, and the same for
+    /// `occluder[i]`.
+    pub fn with_receiver(&self, receiver: Receiver) -> Result<Self> {
+        let receiver_normal = receiver.normal();
+        let receiver =
+            Receiver::new(receiver.point(), receiver_normal).map_err(|e| e.prefixed("receiver"))?;
+        let p = receiver.point();
+        for (i, e) in self.emitters.iter().enumerate() {
+            if let Some(reason) = placement_fault(p, e.shape(), "emitter") {
+                return Err(Error::invalid(format!("emitter[{i}]"), reason));
+            }
+        }
+        for (i, shape) in self.occluders.iter().enumerate() {
+            if let Some(reason) = placement_fault(p, shape, "occluder") {
+                return Err(Error::invalid(format!("occluder[{i}]"), reason));
+            }
+        }
+        Ok(Self {
+            receiver,
+            receiver_normal,
+            ..self.clone()
+        })
     }
 
     /// The occluders, in file order: opaque shapes that emit nothing.

@@ -335,14 +335,15 @@ fn on_disk(p: DVec3, d: &Disk) -> bool {
     h.abs() <= h_tol && (q - h * d.normal()).length() <= d.radius() + tol
 }
 
-/// Scene-level check of one shape (an emitter or an occluder, `what`) against the
-/// receiver point; errors are prefixed with `prefix` (`emitter[2]`).
-pub(super) fn check_placement(p: DVec3, shape: &Shape, prefix: &str, what: &str) -> Result<()> {
+/// Why the receiver point `p` may not face `shape`, if it may not: `Some("receiver is
+/// inside the sphere")` or `Some("receiver lies on the {what}")` (`what` is "emitter" or
+/// "occluder"); `None` when it may. Allocates only on the error path.
+pub(super) fn placement_fault(p: DVec3, shape: &Shape, what: &str) -> Option<String> {
     let on = match shape {
         Shape::Sphere(s) => {
             // Strictly inside only: a sphere touching P (or just above it) is legal.
             if (p - s.center()).length() < s.radius() {
-                return Err(Error::invalid(prefix, "receiver is inside the sphere"));
+                return Some("receiver is inside the sphere".to_string());
             }
             false
         }
@@ -352,13 +353,16 @@ pub(super) fn check_placement(p: DVec3, shape: &Shape, prefix: &str, what: &str)
             _ => false,
         },
     };
-    if on {
-        return Err(Error::invalid(
-            prefix,
-            format!("receiver lies on the {what}"),
-        ));
+    on.then(|| format!("receiver lies on the {what}"))
+}
+
+/// Scene-level check of one shape (an emitter or an occluder, `what`) against the
+/// receiver point; errors are prefixed with `prefix` (`emitter[2]`).
+pub(super) fn check_placement(p: DVec3, shape: &Shape, prefix: &str, what: &str) -> Result<()> {
+    match placement_fault(p, shape, what) {
+        Some(reason) => Err(Error::invalid(prefix, reason)),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 impl Scene {

@@ -321,3 +321,42 @@ fn occluders_parse_round_trip_and_name_their_fields() {
         "with_occluders checks placement"
     );
 }
+
+#[test]
+fn with_receiver_equals_the_scene_built_anew_and_refuses_the_same_receivers() {
+    for name in Scene::preset_names() {
+        let scene = Scene::preset(name).unwrap();
+        let n = scene.receiver().normal();
+        for offset in [
+            DVec3::ZERO,
+            DVec3::new(0.3, -0.2, 0.0),
+            DVec3::new(-1.1, 0.7, 0.05),
+        ] {
+            let p = scene.receiver().point() + offset;
+            let r = Receiver::new(p, n).unwrap();
+            let anew = Scene::new(r, scene.sky().copied(), scene.emitters().to_vec())
+                .and_then(|s| s.with_occluders(scene.occluders().to_vec()));
+            let moved = scene.with_receiver(r);
+            match (anew, moved) {
+                (Ok(a), Ok(m)) => {
+                    assert_eq!(m.receiver(), a.receiver(), "{name} at {p}");
+                    let (ea, em) = (a.evaluate().unwrap(), m.evaluate().unwrap());
+                    assert_eq!(ea.irradiance, em.irradiance, "{name} at {p}");
+                }
+                (Err(a), Err(m)) => assert_eq!(a.to_string(), m.to_string(), "{name} at {p}"),
+                (a, m) => panic!("{name} at {p}: built anew {a:?}, moved {m:?}"),
+            }
+        }
+    }
+    // A receiver on the occluder (the blocker preset's card) is refused by name.
+    let scene = Scene::preset("blocker").unwrap();
+    let Shape::Rectangle(card) = &scene.occluders()[0] else {
+        panic!("the blocker is a rectangle");
+    };
+    let [e1, e2] = card.edges();
+    let on = Receiver::new(card.corner() + 0.5 * (e1 + e2), DVec3::Z).unwrap();
+    assert_eq!(
+        scene.with_receiver(on).unwrap_err().to_string(),
+        "occluder[0]: receiver lies on the occluder"
+    );
+}

@@ -46,6 +46,9 @@ pub struct Spec {
     pub seed: u64,
     /// Samples per pixel of the last pass's image (a power of two).
     pub max_spp: u32,
+    /// The estimator (an index into `kinds`) whose passes come first in every group of
+    /// passes: the one whose image is shown, so that it is the first to refine.
+    pub first: usize,
 }
 
 /// Samples per pixel of pass `p`: 1 for p = 0, else 2ᵖ⁻¹, so that passes 0..=p hold 2ᵖ.
@@ -117,9 +120,21 @@ pub struct Done {
 }
 
 impl Spec {
+    /// The estimator computed `k`-th within a group of passes: [`Spec::first`], then the
+    /// others in their order.
+    #[must_use]
+    pub fn kind_in_group(&self, k: usize) -> usize {
+        let first = self.first.min(self.kinds.len().saturating_sub(1));
+        match k {
+            0 => first,
+            k if k <= first => k - 1,
+            k => k,
+        }
+    }
+
     /// The `index`-th piece of work when each piece is `chunk` rows: the exact image's
-    /// rows first, then the first group of passes of every estimator, the second group
-    /// of every estimator, … ([`groups`]); `None` past the end.
+    /// rows first, then the first group of passes of every estimator ([`Spec::first`]'s
+    /// first), the second group of every estimator, … ([`groups`]); `None` past the end.
     #[must_use]
     pub fn item(&self, index: usize, chunk: usize) -> Option<(Work, Range<usize>)> {
         let per_image = self.height.div_ceil(chunk);
@@ -137,6 +152,7 @@ impl Spec {
         if self.kinds.is_empty() {
             return None;
         }
+        let kind = self.kind_in_group(kind);
         Some((Work::Passes { kind, passes }, rows(rest % per_image)))
     }
 
@@ -410,6 +426,7 @@ mod tests {
             kinds: vec![EstimatorKind::Area, EstimatorKind::SolidAngle],
             seed: 1,
             max_spp: 32,
+            first: 0,
         };
         let chunk = 2;
         let n = spec.items(chunk);
@@ -442,5 +459,52 @@ mod tests {
             done.iter()
                 .all(|d| d.values.as_ref().unwrap().len() == 2 * 3)
         );
+    }
+
+    #[test]
+    fn the_first_estimator_leads_every_group_and_each_comes_once() {
+        let floor = Floor::new(
+            glam::DVec3::new(-1.0, -1.0, 0.0),
+            glam::DVec3::X * 2.0,
+            glam::DVec3::Y * 2.0,
+        )
+        .unwrap();
+        let kinds = vec![
+            EstimatorKind::CosineHemisphere,
+            EstimatorKind::Area,
+            EstimatorKind::SolidAngle,
+            EstimatorKind::ProjectedSolidAngle,
+        ];
+        for first in 0..kinds.len() {
+            let spec = Spec {
+                scene: Scene::unit_square(),
+                floor,
+                width: 2,
+                height: 2,
+                kinds: kinds.clone(),
+                seed: 1,
+                max_spp: 32,
+                first,
+            };
+            // One chunk of rows per image: after the exact rows, group by group.
+            let order: Vec<(usize, u32)> = (1..spec.items(2))
+                .map(|k| match spec.item(k, 2).unwrap().0 {
+                    Work::Passes { kind, passes } => (kind, passes.start),
+                    Work::Exact => panic!("exact rows only first"),
+                })
+                .collect();
+            let mut want = vec![first];
+            want.extend((0..kinds.len()).filter(|&k| k != first));
+            for (g, start) in [0, FIRST_GROUP].into_iter().enumerate() {
+                let got: Vec<usize> = order[g * 4..(g + 1) * 4]
+                    .iter()
+                    .map(|&(kind, s)| {
+                        assert_eq!(s, start, "group {g}");
+                        kind
+                    })
+                    .collect();
+                assert_eq!(got, want, "first {first}, group {g}");
+            }
+        }
     }
 }

@@ -43,6 +43,9 @@ struct Work {
     /// estimator that applies ([`Picture::milestones`]).
     exact_at: Option<f64>,
     spp16_at: Option<f64>,
+    /// Seconds to 16 samples per pixel of the estimator computed first (the shown one
+    /// when the work started: [`Spec::first`]).
+    first16_at: Option<f64>,
 }
 
 /// The picture lesson.
@@ -126,6 +129,7 @@ impl Picture {
             images,
             exact_at: None,
             spp16_at: None,
+            first16_at: None,
         });
         ctx.request_repaint();
     }
@@ -137,6 +141,7 @@ impl Picture {
             images: Some(images),
             exact_at,
             spp16_at,
+            first16_at,
             ..
         }) = &mut self.work
         else {
@@ -148,6 +153,10 @@ impl Picture {
         let now = job.elapsed().as_secs_f64();
         if exact_at.is_none() && images.exact_done() {
             *exact_at = Some(now);
+        }
+        let first = job.spec().first;
+        if first16_at.is_none() && images.estimated.get(first).is_some_and(|e| e.spp >= 16) {
+            *first16_at = Some(now);
         }
         let applies = images.estimated.iter().filter(|e| e.error.is_none());
         if spp16_at.is_none()
@@ -162,10 +171,12 @@ impl Picture {
             self.announce = false;
             let line = format!(
                 "picture: {}x{}: exact image {e:.3} s, 16 samples per pixel for {} \
-                 estimators {m:.3} s",
+                 estimators {m:.3} s (the shown one, {}, first: {:.3} s)",
                 images.width,
                 images.height,
-                applies.count()
+                applies.count(),
+                job.spec().kinds[first].name(),
+                first16_at.unwrap_or(m),
             );
             // On the desktop's stderr (the web page has no such line).
             #[cfg(not(target_arch = "wasm32"))]

@@ -170,6 +170,7 @@ impl Settings {
             kinds: KINDS.to_vec(),
             seed: self.seed,
             max_spp: self.max_spp.clamp(1, 1 << 16).next_power_of_two(),
+            first: self.shown.min(KINDS.len() - 1),
         })
     }
 
