@@ -22,10 +22,15 @@ pub(crate) fn relative_vertices(shape: &Shape, p: DVec3, k: f64) -> Vec<DVec3> {
     };
     let rel = |terms: [&[DVec3]; 1]| -> DVec3 {
         let t = terms[0];
+        // At most three terms and −P: summed from a stack array (no allocation per
+        // coordinate: this runs for every shape at every pixel of a picture).
         let comp = |f: fn(&DVec3) -> f64| {
-            let mut xs: Vec<f64> = t.iter().map(f).collect();
-            xs.push(-f(&p));
-            sum(&xs)
+            let mut xs = [0.0; 4];
+            for (x, v) in xs.iter_mut().zip(t) {
+                *x = f(v);
+            }
+            xs[t.len()] = -f(&p);
+            sum(&xs[..=t.len()])
         };
         DVec3::new(comp(|v| v.x), comp(|v| v.y), comp(|v| v.z)) * k
     };
