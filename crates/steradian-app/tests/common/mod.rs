@@ -162,34 +162,43 @@ mod app {
         )
     }
 
-    /// Asserts that a label with exactly this text is shown.
-    /// The number of points of each `<polyline>` of an SVG document, in order (the
-    /// document must be well-formed XML).
+    /// The points of every `<polyline>` of an SVG document, in document order, as
+    /// (x, y) in user units.
     ///
     /// # Panics
-    /// When the document is not well formed or a polyline has no readable points.
-    pub fn svg_polyline_lengths(svg: &str) -> Vec<usize> {
+    /// When the document is not well-formed XML or a point is not `x,y` numbers.
+    pub fn svg_polylines(svg: &str) -> Vec<Vec<[f64; 2]>> {
         let mut reader = quick_xml::Reader::from_str(svg);
         let mut lines = Vec::new();
         loop {
             match reader.read_event().expect("well-formed SVG") {
                 quick_xml::events::Event::Eof => break,
                 quick_xml::events::Event::Empty(e) if e.name().as_ref() == b"polyline" => {
-                    let n = e
-                        .try_get_attribute("points")
-                        .expect("attribute")
-                        .map_or(0, |a| {
-                            a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
-                                .expect("value")
-                                .split(' ')
-                                .count()
-                        });
-                    lines.push(n);
+                    let points =
+                        e.try_get_attribute("points")
+                            .expect("attribute")
+                            .map_or(Vec::new(), |a| {
+                                a.normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                                    .expect("value")
+                                    .split(' ')
+                                    .filter(|p| !p.is_empty())
+                                    .map(|p| {
+                                        let (x, y) = p.split_once(',').expect("x,y");
+                                        [x.parse().expect("x"), y.parse().expect("y")]
+                                    })
+                                    .collect()
+                            });
+                    lines.push(points);
                 }
                 _ => {}
             }
         }
         lines
+    }
+
+    /// The number of points of every `<polyline>` of an SVG document, in document order.
+    pub fn svg_polyline_lengths(svg: &str) -> Vec<usize> {
+        svg_polylines(svg).iter().map(Vec::len).collect()
     }
 
     /// As a readout shows `text`: with the non-breaking spaces of
@@ -238,5 +247,5 @@ mod app {
 #[allow(unused_imports)]
 pub use app::{
     MemStorage, app, app_launch, app_sized, app_unrun, app_with, assert_label, load_preset,
-    svg_polyline_lengths,
+    svg_polyline_lengths, svg_polylines,
 };

@@ -161,6 +161,14 @@ impl Lesson for Irradiance {
         &INFO
     }
 
+    /// The running estimate once step 4 shows it and a sample is taken.
+    fn charts(&self, lang: crate::i18n::Lang, step: usize) -> Vec<crate::svg::Chart> {
+        match self.run.run() {
+            Some(Ok(r)) if step >= 3 && !r.history.is_empty() => vec![running_chart(r, lang)],
+            _ => Vec::new(),
+        }
+    }
+
     fn view(&mut self, ui: &mut egui::Ui, cx: Cx) {
         let (center, n, shape) = self.settings.view_parts();
         let run = match self.run.run() {
@@ -396,13 +404,49 @@ fn scene_controls(ui: &mut egui::Ui, s: &mut Settings, lang: crate::i18n::Lang) 
     }
 }
 
+/// The running chart's colours: the exact E, the estimate.
+const RUNNING_COLOURS: (Color32, Color32) = (Color32::LIGHT_GREEN, Color32::from_rgb(255, 140, 30));
+
+/// The running estimate as data for the SVG export, as [`running_plot`] draws it: the
+/// estimate after each sample against N, and the core's exact E dashed over the run's
+/// planned samples (linear axes).
+fn running_chart(r: &Run, lang: crate::i18n::Lang) -> crate::svg::Chart {
+    use crate::svg::{Chart, Dash, Series};
+    let (exact_colour, estimate_colour) = RUNNING_COLOURS;
+    let mut series = Vec::new();
+    if let Ok(e) = r.exact {
+        series.push(Series {
+            name: lang.tr("точное E", "exact E").to_owned(),
+            color: exact_colour,
+            dash: Dash::Dashed,
+            points: vec![[0.0, e], [r.tracer.len() as f64, e]],
+        });
+    }
+    series.push(Series {
+        name: lang.tr("оценка", "estimate").to_owned(),
+        color: estimate_colour,
+        dash: Dash::Solid,
+        points: r.history.clone(),
+    });
+    Chart {
+        title: lang
+            .tr("Текущая оценка против N", "The running estimate against N")
+            .to_owned(),
+        x_label: "N".to_owned(),
+        y_label: lang.tr("оценка E, Вт/м²", "estimate of E, W/m²").to_owned(),
+        series,
+        linear_x: true,
+        linear_y: true,
+    }
+}
+
 /// Step 4: the running estimate against N, with the exact E dashed.
 fn running_plot(ui: &mut egui::Ui, r: &Run, lang: crate::i18n::Lang) {
     use crate::lessons::common::{Key, Mark, with_legend};
     let lw = crate::lessons::common::plot_width(ui);
     let exact = r.exact.as_ref().ok().copied();
     let samples = r.tracer.len() as f64;
-    let (exact_colour, estimate_colour) = (Color32::LIGHT_GREEN, Color32::from_rgb(255, 140, 30));
+    let (exact_colour, estimate_colour) = RUNNING_COLOURS;
     let mut keys = vec![Key::new(
         lang.tr("оценка", "estimate"),
         estimate_colour,

@@ -1,6 +1,7 @@
 //! The picture lesson's work, run without blocking a frame: first the exact image of the
 //! floor (row by row, the core's [`picture::exact_rows`]), then Monte Carlo passes for
-//! every estimator in turn (the core's [`picture::estimate_rows_passes`]). Pass p has
+//! every estimator in turn, the shown one first ([`Spec::first`]; the core's
+//! [`picture::estimate_rows_passes`]). Pass p has
 //! [`pass_spp`]`(p)` samples per pixel (1, 1, 2, 4, …) and its own seed, so that after
 //! pass p an estimator's image is the mean of 2ᵖ samples per pixel; a pass is merged into
 //! the shown image only when all its rows are in, and the image's RMSE against the exact

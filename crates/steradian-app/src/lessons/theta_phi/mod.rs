@@ -352,10 +352,12 @@ impl Lesson for ThetaPhi {
         self.cache = Some(cache);
     }
 
-    /// The error chart once step 3 shows it.
+    /// The error and sums charts once step 3 shows them.
     fn charts(&self, lang: crate::i18n::Lang, step: usize) -> Vec<crate::svg::Chart> {
         if step >= 2 {
-            self.error_chart(lang)
+            let mut charts = self.error_chart(lang);
+            charts.extend(self.sums_chart(lang, step));
+            charts
         } else {
             Vec::new()
         }

@@ -216,6 +216,71 @@ impl ThetaPhi {
     }
 }
 
+impl ThetaPhi {
+    /// The sums chart as data for the SVG export, as [`ThetaPhi::sum_plot`] draws it: the
+    /// midpoint sum with sinθ against the number of cells (log x, linear y) with π L₀,
+    /// and from step 4 (`step` ≥ 3) the sum without sinθ with its limit 2π L₀ (all from
+    /// the core); empty before the levels and the grid are computed.
+    pub(super) fn sums_chart(
+        &self,
+        lang: crate::i18n::Lang,
+        step: usize,
+    ) -> Vec<crate::svg::Chart> {
+        use crate::svg::{Chart, Dash, Series};
+        let Some(cache) = self.cache.as_ref() else {
+            return Vec::new();
+        };
+        let (Ok(levels), Ok(grid)) = (&cache.levels, &cache.grid) else {
+            return Vec::new();
+        };
+        let x = |l: &ThetaPhiLevel| (l.cells as f64).log10();
+        let (Some(x0), Some(x1)) = (levels.first().map(x), levels.last().map(x)) else {
+            return Vec::new();
+        };
+        let pts = |f: fn(&ThetaPhiLevel) -> f64| -> Vec<[f64; 2]> {
+            levels.iter().map(|l| [x(l), f(l)]).collect()
+        };
+        let level = |name: &str, y: f64| Series {
+            name: name.to_owned(),
+            color: Color32::GRAY,
+            dash: Dash::Dashed,
+            points: vec![[x0, y], [x1, y]],
+        };
+        let curve = |name: &str, color, points| Series {
+            name: name.to_owned(),
+            color,
+            dash: Dash::Solid,
+            points,
+        };
+        let mut series = vec![
+            level("π L₀", grid.exact),
+            curve(
+                lang.tr("Σ с sinθ", "Σ with sinθ"),
+                Color32::from_rgb(90, 180, 255),
+                pts(|l| l.midpoint_sum),
+            ),
+        ];
+        if step >= 3 {
+            series.push(level("2π L₀", quadrature::theta_phi_naive_limit(cache.l0)));
+            series.push(curve(
+                lang.tr("Σ без sinθ", "Σ without sinθ"),
+                Color32::from_rgb(255, 110, 60),
+                pts(|l| l.naive_sum),
+            ));
+        }
+        vec![Chart {
+            title: lang
+                .tr("Суммы против числа ячеек", "The sums against the cells")
+                .to_owned(),
+            x_label: lang.tr("число ячеек", "number of cells").to_owned(),
+            y_label: lang.tr("Σ, Вт/м²", "Σ, W/m²").to_owned(),
+            series,
+            linear_x: false,
+            linear_y: true,
+        }]
+    }
+}
+
 /// (log₁₀ cells, log₁₀ f) of the levels where f > 0 (a log-log curve of the grid study).
 fn level_points(levels: &[ThetaPhiLevel], f: fn(&ThetaPhiLevel) -> f64) -> Vec<[f64; 2]> {
     levels
