@@ -45,6 +45,13 @@ fn drag_and_hold(h: &mut Harness<'_, SteradianApp>, from: egui::Pos2, to: egui::
     h.step();
 }
 
+/// A whole drag: [`drag_and_hold`], then let go at `to` and let the frame settle.
+fn drag(h: &mut Harness<'_, SteradianApp>, from: egui::Pos2, to: egui::Pos2) {
+    drag_and_hold(h, from, to);
+    h.drop_at(to);
+    h.run();
+}
+
 fn solid_angle<'a>(h: &'a mut Harness<'_, SteradianApp>) -> &'a mut lessons::SolidAngle {
     h.state_mut()
         .lesson_as::<lessons::SolidAngle>()
@@ -104,9 +111,7 @@ fn dragging_p_moves_p_and_a_drag_elsewhere_turns_the_camera() {
     let before = solid_angle(&mut h).clone();
     let from = before.handles_on_screen[1];
     let to = from + egui::vec2(60.0, 30.0);
-    drag_and_hold(&mut h, from, to);
-    h.drop_at(to);
-    h.run();
+    drag(&mut h, from, to);
     let after = solid_angle(&mut h).clone();
     assert_ne!(after.p, before.p, "P moved");
     assert_eq!(
@@ -126,9 +131,7 @@ fn dragging_p_moves_p_and_a_drag_elsewhere_turns_the_camera() {
         handles.iter().all(|s| s.distance(off) > 40.0),
         "the press is off the handles"
     );
-    drag_and_hold(&mut h, off, off + egui::vec2(80.0, 0.0));
-    h.drop_at(off + egui::vec2(80.0, 0.0));
-    h.run();
+    drag(&mut h, off, off + egui::vec2(80.0, 0.0));
     let turned = solid_angle(&mut h).clone();
     assert_ne!(turned.camera.yaw, after.camera.yaw, "the camera turned");
     assert_eq!(turned.p, after.p, "P stayed");
@@ -157,9 +160,7 @@ fn dragging_the_lamp_of_the_irradiance_lesson_moves_it_and_the_exact_e_follows()
         .expect("open")
         .handles_on_screen[0];
     let to = from + egui::vec2(120.0, 10.0);
-    drag_and_hold(&mut h, from, to);
-    h.drop_at(to);
-    h.run();
+    drag(&mut h, from, to);
     let after = lesson(&mut h);
     let offset = DVec3::from_array(after.light_offset);
     assert!(offset.length() > 0.1, "the lamp moved ({offset:?})");
@@ -216,9 +217,7 @@ fn dragging_the_small_patch_up_sets_its_distance_and_the_readouts_follow() {
     let from = before.handles_on_screen[0];
     // Up the screen is farther along +Z (the camera looks down on the square).
     let to = from + egui::vec2(0.0, -60.0);
-    drag_and_hold(&mut h, from, to);
-    h.drop_at(to);
-    h.run();
+    drag(&mut h, from, to);
     let after = get(&mut h);
     assert!(
         after.distance > before.distance + 0.1,
@@ -231,4 +230,109 @@ fn dragging_the_small_patch_up_sets_its_distance_and_the_readouts_follow() {
         steradian::patch::square_patch(after.side, after.distance, after.tilt_deg.to_radians())
             .map(|p| p.exact);
     assert_label(&h, &readout_text("ω точно", &exact, "ср"));
+}
+
+#[test]
+fn dragging_the_footprints_plane_sets_r_and_its_normal_sets_theta() {
+    let Some(mut h) = harness("drag_footprint", "footprint") else {
+        return;
+    };
+    let get = |h: &mut Harness<'_, SteradianApp>| {
+        h.state_mut()
+            .lesson_as::<lessons::Footprint>()
+            .expect("lesson 4 is Footprint")
+            .clone()
+    };
+    // The core's dA = r² dω / cosθ for the lesson's state, as the readout must show it.
+    let area = |f: &lessons::Footprint| {
+        let aperture =
+            steradian::geometry::Disk::new(DVec3::Z, DVec3::Z, f.half_angle_deg.to_radians().tan())
+                .expect("aperture");
+        let domega = steradian::solid_angle::disk(DVec3::ZERO, &aperture).expect("dω");
+        steradian::patch::footprint_area(domega, f.distance, f.tilt_deg.to_radians().cos())
+    };
+    let before = get(&mut h);
+    assert_eq!(before.handles_on_screen.len(), 2, "centre and normal");
+    // Up the screen is farther along the axis.
+    let from = before.handles_on_screen[0];
+    drag(&mut h, from, from + egui::vec2(0.0, -50.0));
+    let moved = get(&mut h);
+    assert!(moved.distance > before.distance + 0.1, "r grew");
+    assert_eq!(moved.tilt_deg, before.tilt_deg, "θ stayed");
+    assert_eq!(moved.camera.yaw, before.camera.yaw, "the camera stayed");
+    assert_label(&h, &readout_text("dA", &area(&moved), ""));
+    // The normal's tip, dragged across, turns the plane.
+    let tip = moved.handles_on_screen[1];
+    let to = tip + egui::vec2(70.0, 0.0);
+    drag(&mut h, tip, to);
+    let turned = get(&mut h);
+    assert!(
+        (turned.tilt_deg - moved.tilt_deg).abs() > 2.0,
+        "θ changed: {} -> {}",
+        moved.tilt_deg,
+        turned.tilt_deg
+    );
+    assert_eq!(turned.distance, moved.distance, "r stayed");
+    assert_label(&h, &readout_text("dA", &area(&turned), ""));
+}
+
+#[test]
+fn dragging_the_spherical_patchs_corners_moves_it_and_sizes_it() {
+    let Some(mut h) = harness("drag_spherical_patch", "spherical_patch") else {
+        return;
+    };
+    let get = |h: &mut Harness<'_, SteradianApp>| {
+        h.state_mut()
+            .lesson_as::<lessons::SphericalPatch>()
+            .expect("lesson 5 is SphericalPatch")
+            .clone()
+    };
+    // The exact area by hand: (cos θ − cos(θ + dθ))·dφ.
+    let exact = |p: &lessons::SphericalPatch| {
+        let (t0, t1) = (
+            p.theta_deg.to_radians(),
+            (p.theta_deg + p.dtheta_deg).to_radians(),
+        );
+        (t0.cos() - t1.cos()) * p.dphi_deg.to_radians()
+    };
+    let shown = |p: &lessons::SphericalPatch| p.patch().map(|q| q.exact);
+    let before = get(&mut h);
+    assert_eq!(before.handles_on_screen.len(), 2, "two corners");
+    let from = before.handles_on_screen[0];
+    let to = from + egui::vec2(-40.0, 30.0);
+    drag(&mut h, from, to);
+    let moved = get(&mut h);
+    assert!(
+        (moved.theta_deg - before.theta_deg).abs() + (moved.phi_deg - before.phi_deg).abs() > 2.0,
+        "the corner moved: ({}, {}) -> ({}, {})",
+        before.theta_deg,
+        before.phi_deg,
+        moved.theta_deg,
+        moved.phi_deg
+    );
+    assert_eq!(
+        (moved.dtheta_deg, moved.dphi_deg),
+        (before.dtheta_deg, before.dphi_deg),
+        "the size stayed"
+    );
+    let area = shown(&moved).expect("valid");
+    assert!((area - exact(&moved)).abs() < 1e-12, "{area} vs by hand");
+    assert_label(&h, &readout_text("площадь точно", &Ok(area), "ср"));
+    // The opposite corner sizes the patch and leaves (θ, φ).
+    let far = moved.handles_on_screen[1];
+    let to = far + egui::vec2(35.0, 25.0);
+    drag(&mut h, far, to);
+    let sized = get(&mut h);
+    assert_eq!(
+        (sized.theta_deg, sized.phi_deg),
+        (moved.theta_deg, moved.phi_deg),
+        "the corner (θ, φ) stayed"
+    );
+    assert!(
+        (sized.dtheta_deg - moved.dtheta_deg).abs() + (sized.dphi_deg - moved.dphi_deg).abs() > 1.0,
+        "the size changed"
+    );
+    let area = shown(&sized).expect("valid");
+    assert!((area - exact(&sized)).abs() < 1e-12, "{area} vs by hand");
+    assert_label(&h, &readout_text("площадь точно", &Ok(area), "ср"));
 }

@@ -12,7 +12,7 @@ use super::{Cx, Lesson, LessonInfo, Saved};
 use crate::emitter::{EmitterParams, Kind};
 use crate::format::readout;
 use crate::i18n::Tr;
-use crate::sphere::{self, Camera, Fill, SphereScene};
+use crate::sphere::{self, Camera, Fill, Handle, SphereScene};
 
 /// The footprint lesson's state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -26,7 +26,18 @@ pub struct Footprint {
     pub tilt_deg: f64,
     /// The camera.
     pub camera: Camera,
+    /// Where the view drew its drag handles last frame, screen points: the plane's
+    /// centre on the axis (it sets r), then from step 2 the tip of the plane's normal (it
+    /// sets θ). Not saved; for tests and tools that drive the view.
+    #[serde(skip)]
+    pub handles_on_screen: Vec<egui::Pos2>,
 }
+
+/// The sliders' ranges: r, and θ in degrees.
+const DISTANCE: (f64, f64) = (0.5, 4.0);
+const TILT_DEG: (f64, f64) = (0.0, 80.0);
+/// Length of the drawn normal (and of its handle's arm).
+const NORMAL_LENGTH: f64 = 0.6;
 
 impl Default for Footprint {
     fn default() -> Self {
@@ -35,6 +46,7 @@ impl Default for Footprint {
             distance: 2.0,
             tilt_deg: 40.0,
             camera: Camera::default(),
+            handles_on_screen: Vec::new(),
         }
     }
 }
@@ -63,6 +75,22 @@ impl Footprint {
             self.distance,
             self.tilt_deg.to_radians().cos(),
         )
+    }
+
+    /// Handle `index` dragged to `to` (world): the centre sets r = its height on the
+    /// axis; the normal's tip sets θ = the angle of (tip − centre) from the axis (either
+    /// way along it), both within the sliders' ranges.
+    fn dragged(&mut self, index: usize, to: DVec3) {
+        if index == 0 {
+            self.distance = to.z.clamp(DISTANCE.0, DISTANCE.1);
+            return;
+        }
+        let d = to - DVec3::new(0.0, 0.0, self.distance);
+        let across = d.x.hypot(d.y);
+        if across > 0.0 || d.z != 0.0 {
+            let theta = across.atan2(d.z.abs()).to_degrees();
+            self.tilt_deg = theta.clamp(TILT_DEG.0, TILT_DEG.1);
+        }
     }
 
     fn plane(&self) -> EmitterParams {
@@ -128,13 +156,35 @@ impl Lesson for Footprint {
             focus: Some(DVec3::new(0.0, 0.0, 0.5 * self.distance)),
             ..SphereScene::default()
         };
-        let (resp, proj) = sphere::show(ui, &mut self.camera, &scene, cx.gpu, None);
+        let c = DVec3::new(0.0, 0.0, self.distance);
+        let n = self.plane().shape().ok().and_then(|s| s.normal());
+        // The plane's centre slides along the axis (r); the tip of its normal turns it (θ).
+        let mut handles = vec![Handle {
+            at: c,
+            color: Color32::from_rgb(250, 230, 120),
+        }];
+        if let Some(n) = n.filter(|_| cx.step >= 1) {
+            handles.push(Handle {
+                at: c + NORMAL_LENGTH * n,
+                color: Color32::LIGHT_GREEN,
+            });
+        }
+        let (resp, proj, moved) = sphere::show_tracking_handles(
+            ui,
+            &mut self.camera,
+            &scene,
+            (cx.gpu, cx.line),
+            None,
+            &handles,
+            &mut self.handles_on_screen,
+        );
+        if let Some(m) = moved {
+            self.dragged(m.index, m.to);
+        }
         let painter = ui.painter_at(resp.rect);
         // Rays along the cone, up to the plane (or to length r before it is shown).
         if let Ok(aperture) = self.aperture() {
             let rim = sphere::outline(&steradian::geometry::Shape::Disk(aperture), DVec3::ZERO, 24);
-            let n = self.plane().shape().ok().and_then(|s| s.normal());
-            let c = DVec3::new(0.0, 0.0, self.distance);
             for q in rim.iter().step_by(3) {
                 let end = match n {
                     Some(n) if cx.step >= 1 && q.dot(n).abs() > 1e-9 => *q * (c.dot(n) / q.dot(n)),
@@ -148,13 +198,14 @@ impl Lesson for Footprint {
                 );
             }
             if let Some(n) = n.filter(|_| cx.step >= 1) {
+                let tip = c + NORMAL_LENGTH * n;
                 proj.line(
                     &painter,
                     c,
-                    c + 0.6 * n,
+                    tip,
                     egui::Stroke::new(2.0 * cx.line, Color32::LIGHT_GREEN),
                 );
-                proj.text(&painter, c + 0.6 * n, "n", Color32::LIGHT_GREEN);
+                proj.text(&painter, tip, "n", Color32::LIGHT_GREEN);
             }
         }
         proj.text(&painter, DVec3::ZERO, "P", ui.visuals().text_color());
@@ -172,8 +223,8 @@ impl Lesson for Footprint {
             egui::Slider::new(&mut self.half_angle_deg, 0.5..=20.0)
                 .text(lang.tr("полуугол конуса, °", "cone half-angle, °")),
         );
-        ui.add(egui::Slider::new(&mut self.distance, 0.5..=4.0).text("r"));
-        ui.add(egui::Slider::new(&mut self.tilt_deg, 0.0..=80.0).text("θ, °"));
+        ui.add(egui::Slider::new(&mut self.distance, DISTANCE.0..=DISTANCE.1).text("r"));
+        ui.add(egui::Slider::new(&mut self.tilt_deg, TILT_DEG.0..=TILT_DEG.1).text("θ, °"));
     }
 
     fn saved(&mut self) -> Option<&mut dyn Saved> {

@@ -148,15 +148,15 @@ impl Lesson for SmallPatch {
             at: DVec3::new(0.0, 0.0, self.distance),
             color: Color32::from_rgb(250, 230, 120),
         }];
-        let (resp, proj, moved) = sphere::show_with_handles(
+        let (resp, proj, moved) = sphere::show_tracking_handles(
             ui,
             &mut self.camera,
             &scene,
             (cx.gpu, cx.line),
             Some(size),
             &handles,
+            &mut self.handles_on_screen,
         );
-        self.handles_on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
         if let Some(m) = moved {
             self.distance = m.to.z.clamp(DISTANCE.0, DISTANCE.1);
         }

@@ -191,15 +191,15 @@ impl Lesson for SolidAngle {
             at: p,
             color: ui.visuals().text_color(),
         });
-        let (resp, proj, moved) = sphere::show_with_handles(
+        let (resp, proj, moved) = sphere::show_tracking_handles(
             ui,
             &mut self.camera,
             &scene,
             (cx.gpu, cx.line),
             None,
             &handles,
+            &mut self.handles_on_screen,
         );
-        self.handles_on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
         if let Some(m) = moved {
             if m.index + 1 == handles.len() {
                 self.p = m.to.to_array();

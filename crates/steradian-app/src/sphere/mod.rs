@@ -145,6 +145,23 @@ pub fn show(
     (response, proj)
 }
 
+/// [`show_with_handles`] that also records where each handle was drawn, screen points,
+/// in `on_screen` (a handle behind the camera is left out): what a lesson with handles
+/// keeps for the tests and tools that drive its view.
+pub fn show_tracking_handles(
+    ui: &mut egui::Ui,
+    camera: &mut Camera,
+    scene: &SphereScene,
+    gpu_line: (bool, f32),
+    size: Option<egui::Vec2>,
+    handles: &[Handle],
+    on_screen: &mut Vec<egui::Pos2>,
+) -> (egui::Response, Projector, Option<Moved>) {
+    let (response, proj, moved) = show_with_handles(ui, camera, scene, gpu_line, size, handles);
+    *on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
+    (response, proj, moved)
+}
+
 /// [`show`] with drag handles: a drag that starts within [`PICK_RADIUS`] of a handle moves
 /// that handle (parallel to the screen, under the pointer) instead of turning the camera,
 /// and the camera keeps its target and framing until it is let go. Returns the handle

@@ -211,15 +211,15 @@ impl Lesson for Irradiance {
             }],
             _ => Vec::new(),
         };
-        let (resp, proj, moved) = sphere::show_with_handles(
+        let (resp, proj, moved) = sphere::show_tracking_handles(
             ui,
             &mut self.camera,
             &scene,
             (cx.gpu, cx.line),
             Some(size),
             &handles,
+            &mut self.handles_on_screen,
         );
-        self.handles_on_screen = handles.iter().filter_map(|h| proj.project(h.at)).collect();
         if let Some(m) = moved {
             let o = DVec3::from_array(self.settings.light_offset) + m.to - handles[m.index].at;
             self.settings.light_offset = o.to_array();
