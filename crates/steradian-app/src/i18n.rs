@@ -7,7 +7,7 @@
 //! |---|---|
 //! | solid angle | телесный угол |
 //! | plane angle | плоский угол |
-//! | irradiance | облучённость |
+//! | irradiance | облучённость (never «освещённость», the photometric quantity) |
 //! | radiance | яркость (энергетическая) |
 //! | receiver (point P) | приёмник (точка P) |
 //! | lamp / emitter | источник (лампа) |
@@ -16,6 +16,10 @@
 //! | visibility V(p, x) | видимость V(p, x) |
 //! | closed form, exactly | аналитически, точно |
 //! | estimate, estimator | оценка, оценщик |
+//! | X sampling (a method) | выборка по X: по полусфере, по площади, по телесному углу |
+//! | projected solid angle | проецированный телесный угол |
+//! | the weight of a sample | вес (точке «придаётся вес», not «точка весит») |
+//! | L0, θi, θo (symbols) | L₀ with a subscript; θi, θo stay plain (the UI fonts lack ᵢ, ₒ) |
 //! | sample | отсчёт (выборка) |
 //! | point set | набор точек |
 //! | random / jittered / Sobol' points | случайные / со сдвигом в ячейке / Соболя |
@@ -130,7 +134,9 @@ pub fn method_name(kind: EstimatorKind, lang: Lang) -> &'static str {
             "сферический треугольник (Арво)",
             "spherical triangle (Arvo)",
         ),
-        K::ProjectedSolidAngle => lang.tr("по проекции телесного угла", "projected solid angle"),
+        K::ProjectedSolidAngle => {
+            lang.tr("по проецированному телесному углу", "projected solid angle")
+        }
         K::Mis => lang.tr("MIS (смесь стратегий)", "MIS (multiple importance)"),
         K::QuadratureMidpoint => lang.tr("квадратура средних точек", "midpoint quadrature"),
         K::QuadratureGauss => lang.tr("квадратура Гаусса", "Gauss quadrature"),

@@ -28,7 +28,7 @@ fn grid_values(n_theta: usize, n_phi: usize, l0: f64) -> quadrature::ThetaPhiGri
 fn assert_theta_phi_readouts(h: &Harness<'_, SteradianApp>, n_theta: usize, n_phi: usize, l0: f64) {
     let g = grid_values(n_theta, n_phi, l0);
     assert_label(h, &readout_text("Σ ячеек", &Ok(g.sum), "Вт/м²"));
-    assert_label(h, &readout_text("π L0", &Ok(g.exact), "Вт/м²"));
+    assert_label(h, &readout_text("π L₀", &Ok(g.exact), "Вт/м²"));
     assert_label(h, &readout_text("ошибка", &Ok(g.error), "Вт/м²"));
     assert_label(
         h,
@@ -72,7 +72,7 @@ fn theta_phi_readouts_follow_the_sliders_and_equal_the_core() {
         "a finer θ grid moves the sum down towards π: {before} → {after}"
     );
 
-    h.get_by_role_and_label(Role::Slider, "L0")
+    h.get_by_role_and_label(Role::Slider, "L₀")
         .set_value_accesskit(2.5);
     h.run();
     assert_theta_phi_readouts(&h, 10, np, 2.5);
@@ -85,7 +85,7 @@ fn theta_phi_readouts_follow_the_sliders_and_equal_the_core() {
     assert_label(
         &h,
         &readout_text(
-            "предел без sinθ 2π L0",
+            "предел без sinθ 2π L₀",
             &Ok(quadrature::theta_phi_naive_limit(2.5)),
             "Вт/м²",
         ),
@@ -224,7 +224,7 @@ fn both_lessons_render_in_english() {
     h.run();
     let g = grid_values(6, 12, 1.0);
     assert_label(&h, &readout_text("Σ of the cells", &Ok(g.sum), "W/m²"));
-    assert_label(&h, "Spherical coordinates and E = πL0");
+    assert_label(&h, "Spherical coordinates and E = πL₀");
 
     let Some(mut h) = harness("both_lessons_in_english", "failures") else {
         return;

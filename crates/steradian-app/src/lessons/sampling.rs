@@ -249,9 +249,9 @@ pub fn run_controls(
 pub fn jittered_note(ui: &mut egui::Ui, lang: Lang) {
     ui.label(
         egui::RichText::new(lang.tr(
-            "jittered: страты рассчитаны на всё N, поэтому первые k < N точек покрывают \
-             лишь часть квадрата; промежуточная оценка — не оценка по k точкам, честна \
-             только итоговая при N.",
+            "точки со сдвигом в ячейке: страты рассчитаны на всё N, поэтому первые k < N \
+             точек покрывают лишь часть квадрата; промежуточная оценка — не оценка по k \
+             точкам, верна только итоговая, при N.",
             "jittered: the strata are laid out for the whole N, so the first k < N points \
              cover part of the square only; the running estimate is not a k-point estimate, \
              only the final one at N is.",

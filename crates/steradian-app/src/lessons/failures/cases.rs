@@ -135,7 +135,7 @@ fn rect_scene(corner: DVec3, edges: [DVec3; 2]) -> steradian::Result<Scene> {
 pub fn case_title(case: Case, lang: Lang) -> &'static str {
     match case {
         Case::CloseLight => lang.tr(
-            "(а) Свет вплотную к приёмнику",
+            "(а) Источник вплотную к приёмнику",
             "(a) Light close to the receiver",
         ),
         Case::TinyFarLight => lang.tr("(б) Маленький далёкий источник", "(b) A tiny far light"),
@@ -169,7 +169,7 @@ pub fn case_title(case: Case, lang: Lang) -> &'static str {
 pub fn case_why(case: Case, lang: Lang) -> &'static str {
     match case {
         Case::CloseLight => lang.tr(
-            "Выборка по площади весит точку как cosθi cosθo/R²: у самого приёмника R стремится к 0, \
+            "Выборка по площади придаёт точке вес cosθi cosθo/R²: у самого приёмника R стремится к 0, \
              и редкие точки прямо над ним дают огромные веса; выборка по телесному углу \
              распределяет направления равномерно и на R² не делит.",
             "Area sampling weighs a point by cosθi cosθo/R²: next to the receiver R tends to 0 and \
@@ -193,11 +193,11 @@ pub fn case_why(case: Case, lang: Lang) -> &'static str {
              core clips the polygon at the receiver's plane first.",
         ),
         Case::Pole => lang.tr(
-            "Равномерные θ и φ сгущаются у полюса; без якобиана sinθ все точки весят \
-             одинаково, и оценка сходится к 2π L0 вместо π L0 (отн. ошибка 1), а с sinθ \
+            "Равномерные θ и φ сгущаются у полюса; без якобиана sinθ все точки получают \
+             одинаковый вес, и оценка сходится к 2π L₀ вместо π L₀ (отн. ошибка 1), а с sinθ \
              в плотности — к верному значению.",
             "Uniform θ and φ crowd the pole; without the sinθ Jacobian every point weighs \
-             the same and the estimate converges to 2π L0 instead of π L0 (relative error \
+             the same and the estimate converges to 2π L₀ instead of π L₀ (relative error \
              1), with sinθ in the pdf to the right value.",
         ),
         Case::SmallPatch => lang.tr(

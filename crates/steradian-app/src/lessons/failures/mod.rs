@@ -263,8 +263,8 @@ pub const INFO: LessonInfo = LessonInfo {
     formula: "E = ∫_Ω L cosθ dω",
     text: Tr::new(
         "Выберите случай: кривая ломающегося метода — оранжевая, надёжного — зелёная. \
-             Все кривые считает ядро; долгий расчёт не останавливает картинку, его ход \
-             показан.",
+             Все кривые считает ядро; долгий расчёт не останавливает окно, и его \
+             ход показан.",
         "Pick a case: the failing method's curve is orange, the robust one's green. \
              The core computes every curve; a long computation never stops the picture, \
              and its progress is shown.",

@@ -136,7 +136,7 @@ pub const INFO: LessonInfo = LessonInfo {
     ),
     formula: "E(p,n) = ∫_Ω L cosθ dω ≈ (1/N) Σ L(ω_k) cosθ_k / pdf(ω_k)",
     text: Tr::new(
-        "Точка p с нормалью n принимает свет со всей полусферы направлений. Монте-Карло \
+        "Точка p с нормалью n принимает свет со всей полусферы направлений. Метод Монте-Карло \
              берёт направления ω_k с плотностью pdf и усредняет L cosθ / pdf: каждое \
              направление окрашено по своему вкладу. Среднее сходится к точному E. Источник \
              можно перетаскивать за его маркер.",
@@ -399,8 +399,8 @@ fn scene_controls(ui: &mut egui::Ui, s: &mut Settings, lang: crate::i18n::Lang) 
     }
     ui.checkbox(&mut s.sky, lang.tr("небо", "sky"));
     if s.sky {
-        ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L0"));
-        ui.checkbox(&mut s.sky_cos, lang.tr("L = L0 cosθ", "L = L0 cosθ"));
+        ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L₀"));
+        ui.checkbox(&mut s.sky_cos, lang.tr("L = L₀ cosθ", "L = L₀ cosθ"));
     }
 }
 

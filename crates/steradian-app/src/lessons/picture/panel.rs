@@ -145,7 +145,7 @@ pub(super) fn settings_controls(s: &mut Settings, ui: &mut egui::Ui, lang: Lang)
         ui.label(lang.tr("тон", "tone"));
         ui.radio_value(&mut s.tone, Tone::Linear, lang.tr("линейный", "linear"));
         ui.radio_value(&mut s.tone, Tone::Gamma, "γ 2.2");
-        ui.radio_value(&mut s.tone, Tone::Log, lang.tr("логарифм", "log"));
+        ui.radio_value(&mut s.tone, Tone::Log, lang.tr("логарифмический", "log"));
     });
 }
 

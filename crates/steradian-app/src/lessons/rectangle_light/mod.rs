@@ -241,7 +241,7 @@ pub const INFO: LessonInfo = LessonInfo {
         "Один и тот же E при одном N четырьмя способами: направления по полусфере \
              (попадания и промахи), точки на площади прямоугольника с весом \
              cosθ_i cosθ_o / R², направления в его телесном угле (сферический прямоугольник \
-             Уренья) и в проекции телесного угла (pdf ~ cosθ). Все сходятся к точному E.",
+             Уренья) и по проецированному телесному углу (pdf ~ cosθ). Все сходятся к точному E.",
         "The same E with the same N four ways: hemisphere directions (hits and misses), \
              points on the rectangle's area weighted by cosθ_i cosθ_o / R², directions in its \
              solid angle (Ureña's spherical rectangle) and in its projected solid angle \
@@ -249,13 +249,13 @@ pub const INFO: LessonInfo = LessonInfo {
     ),
     steps: &[
         Tr::new(
-            "Выборка полусферы: попадания и промахи",
+            "Выборка по полусфере: попадания и промахи",
             "Hemisphere sampling: hits and misses",
         ),
         Tr::new("Выборка по площади", "Area sampling"),
-        Tr::new("Выборка телесного угла", "Solid-angle sampling"),
+        Tr::new("Выборка по телесному углу", "Solid-angle sampling"),
         Tr::new(
-            "Выборка проекции телесного угла",
+            "Выборка по проецированному телесному углу",
             "Projected-solid-angle sampling",
         ),
         Tr::new(

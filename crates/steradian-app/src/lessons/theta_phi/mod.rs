@@ -100,9 +100,9 @@ fn draw_legend(
         format!(
             "{}, {}",
             if forget_sin {
-                "L0 cosθ dθ dφ"
+                "L₀ cosθ dθ dφ"
             } else {
-                "L0 cosθ sinθ dθ dφ"
+                "L₀ cosθ sinθ dθ dφ"
             },
             lang.unit("W/m²")
         ),
@@ -289,8 +289,8 @@ impl ThetaPhi {
 pub const INFO: LessonInfo = LessonInfo {
     id: "theta_phi",
     title: Tr::new(
-        "Сферические координаты и E = πL0",
-        "Spherical coordinates and E = πL0",
+        "Сферические координаты и E = πL₀",
+        "Spherical coordinates and E = πL₀",
     ),
     figure: Tr::new(
         "Полусфера из площадок рис. 5 (dω = sinθ dθ dφ); равномерное небо",
@@ -299,14 +299,14 @@ pub const INFO: LessonInfo = LessonInfo {
     formula: "E = ∫∫ L_0 cosθ sinθ dθ dφ = π L_0;   0 ≤ θ ≤ π/2,  0 ≤ φ ≤ 2π",
     text: Tr::new(
         "Полусфера разрезана на n_θ × n_φ ячеек. Ячейка — площадка со сторонами h = dθ и \
-             w = sinθ dφ, её телесный угол dω = sinθ dθ dφ. Равномерное небо яркости L0 \
-             даёт в ячейке L0 cosθ sinθ dθ dφ, а сумма всех ячеек стремится к π L0. Если \
-             забыть sinθ, сумма стремится к 2π L0 — вдвое больше. На виде сверху площадь \
+             w = sinθ dφ, её телесный угол dω = sinθ dθ dφ. Равномерное небо яркости L₀ \
+             даёт в ячейке L₀ cosθ sinθ dθ dφ, а сумма всех ячеек стремится к π L₀. Если \
+             забыть sinθ, сумма стремится к 2π L₀ — вдвое больше. На виде сверху площадь \
              ячейки равна cosθ dω: она пропорциональна её вкладу.",
         "The hemisphere cut into n_θ × n_φ cells. A cell is a patch with sides h = dθ and \
-             w = sinθ dφ, its solid angle dω = sinθ dθ dφ. A uniform sky of radiance L0 \
-             gives L0 cosθ sinθ dθ dφ in a cell, and the sum over the cells tends to π L0. \
-             With sinθ forgotten the sum tends to 2π L0, twice too much. In the top view a \
+             w = sinθ dφ, its solid angle dω = sinθ dθ dφ. A uniform sky of radiance L₀ \
+             gives L₀ cosθ sinθ dθ dφ in a cell, and the sum over the cells tends to π L₀. \
+             With sinθ forgotten the sum tends to 2π L₀, twice too much. In the top view a \
              cell's area is cosθ dω: proportional to its contribution.",
     ),
     steps: &[
@@ -315,16 +315,16 @@ pub const INFO: LessonInfo = LessonInfo {
             "The (θ, φ) grid: sides h = dθ, w = sinθ dφ",
         ),
         Tr::new(
-            "Вклад ячейки L0 cosθ sinθ dθ dφ (цвет)",
-            "A cell's contribution L0 cosθ sinθ dθ dφ (colour)",
+            "Вклад ячейки L₀ cosθ sinθ dθ dφ (цвет)",
+            "A cell's contribution L₀ cosθ sinθ dθ dφ (colour)",
         ),
         Tr::new(
-            "Сумма стремится к π L0; ошибка против числа ячеек",
-            "The sum tends to π L0; the error against the number of cells",
+            "Сумма стремится к π L₀; ошибка против числа ячеек",
+            "The sum tends to π L₀; the error against the number of cells",
         ),
         Tr::new(
-            "Без sinθ: предел 2π L0, а не π L0",
-            "Without sinθ: the limit is 2π L0, not π L0",
+            "Без sinθ: предел 2π L₀, а не π L₀",
+            "Without sinθ: the limit is 2π L₀, not π L₀",
         ),
     ],
 };
@@ -375,7 +375,7 @@ impl Lesson for ThetaPhi {
             &field(&grid, |g| g.sum),
             "W/m²",
         );
-        readout(ui, "π L0", &field(&grid, |g| g.exact), "W/m²");
+        readout(ui, "π L₀", &field(&grid, |g| g.exact), "W/m²");
         readout(
             ui,
             lang.tr("ошибка", "error"),
@@ -384,7 +384,7 @@ impl Lesson for ThetaPhi {
         );
         readout(
             ui,
-            lang.tr("аналитически πL₀·Δθ/sinΔθ", "closed form πL0·Δθ/sinΔθ"),
+            lang.tr("аналитически πL₀·Δθ/sinΔθ", "closed form πL₀·Δθ/sinΔθ"),
             &quadrature::theta_phi_midpoint_closed_form(self.n_theta, self.l0),
             "W/m²",
         );
@@ -400,14 +400,14 @@ impl Lesson for ThetaPhi {
                 ui,
                 lang.tr(
                     "аналитически πL₀·Δθ/sin(Δθ/2)",
-                    "closed form πL0·Δθ/sin(Δθ/2)",
+                    "closed form πL₀·Δθ/sin(Δθ/2)",
                 ),
                 &quadrature::theta_phi_naive_closed_form(self.n_theta, self.l0),
                 "W/m²",
             );
             readout(
                 ui,
-                lang.tr("предел без sinθ 2π L0", "limit without sinθ 2π L0"),
+                lang.tr("предел без sinθ 2π L₀", "limit without sinθ 2π L₀"),
                 &Ok(quadrature::theta_phi_naive_limit(self.l0)),
                 "W/m²",
             );
@@ -415,12 +415,12 @@ impl Lesson for ThetaPhi {
         ui.separator();
         ui.add(egui::Slider::new(&mut self.n_theta, 1..=64).text("n_θ"));
         ui.add(egui::Slider::new(&mut self.n_phi, 1..=128).text("n_φ"));
-        ui.add(egui::Slider::new(&mut self.l0, 0.1..=10.0).text("L0"));
+        ui.add(egui::Slider::new(&mut self.l0, 0.1..=10.0).text("L₀"));
         ui.checkbox(
             &mut self.forget_sin,
             lang.tr(
-                "цвет без sinθ: L0 cosθ dθ dφ",
-                "colour without sinθ: L0 cosθ dθ dφ",
+                "цвет без sinθ: L₀ cosθ dθ dφ",
+                "colour without sinθ: L₀ cosθ dθ dφ",
             ),
         );
     }

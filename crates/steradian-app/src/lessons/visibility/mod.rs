@@ -193,7 +193,7 @@ fn settings_controls(ui: &mut egui::Ui, s: &mut Settings, lang: Lang) {
     );
     ui.checkbox(&mut s.sky, lang.tr("равномерное небо", "uniform sky"));
     if s.sky {
-        ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L0"));
+        ui.add(egui::Slider::new(&mut s.sky_radiance, 0.0..=2.0).text("L₀"));
     }
     sampling::run_controls(
         ui,
