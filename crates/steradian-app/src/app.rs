@@ -457,7 +457,10 @@ impl eframe::App for SteradianApp {
         self.track_overrides();
         self.frames += 1;
         #[cfg(target_arch = "wasm32")]
-        crate::web::record_frame_work(t0.elapsed().as_secs_f64());
+        {
+            crate::web::record_frame_work(t0.elapsed().as_secs_f64());
+            crate::web::record_run_progress(self.lessons[self.current].run_progress());
+        }
         if self.options.frame_stats {
             self.stats.ui_secs.push(t0.elapsed().as_secs_f64());
             if let Some(c) = frame.info().cpu_usage {

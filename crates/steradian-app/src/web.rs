@@ -79,3 +79,24 @@ pub fn frame_work_json() -> String {
 pub fn frame_work_reset() {
     FRAME_WORK.with(|w| w.set((0, 0.0, 0.0)));
 }
+
+thread_local! {
+    /// The open lesson's run progress after the last frame ([`record_run_progress`]).
+    static RUN_PROGRESS: std::cell::Cell<Option<f64>> = const { std::cell::Cell::new(None) };
+}
+
+/// Records the open lesson's run progress after a frame (`Lesson::run_progress`).
+pub fn record_run_progress(progress: Option<f64>) {
+    RUN_PROGRESS.with(|p| p.set(progress));
+}
+
+/// The open lesson's run progress as JSON `{"progress": fraction in [0, 1] or null}` (the
+/// browser measurement of how far the race gets in a minute, `scripts/web_progress.sh`).
+#[wasm_bindgen::prelude::wasm_bindgen]
+#[must_use]
+pub fn run_progress_json() -> String {
+    match RUN_PROGRESS.with(std::cell::Cell::get) {
+        Some(p) => format!("{{\"progress\":{p}}}"),
+        None => "{\"progress\":null}".to_owned(),
+    }
+}

@@ -187,6 +187,11 @@ pub trait Lesson: Any {
     fn has_run(&self) -> bool {
         false
     }
+    /// The fraction of the lesson's long run done, in [0, 1], while it has one (the race,
+    /// the picture); `None` otherwise. The web page reports it to the browser measurements.
+    fn run_progress(&self) -> Option<f64> {
+        None
+    }
     /// The lesson's 2-D charts at `step` as data for the SVG export (`crate::svg`, the
     /// File menu's "Charts (SVG)"): empty when the lesson has none or none drawn yet.
     fn charts(&self, _lang: Lang, _step: usize) -> Vec<crate::svg::Chart> {

@@ -557,6 +557,9 @@ impl Lesson for Picture {
     fn has_run(&self) -> bool {
         self.work.is_some()
     }
+    fn run_progress(&self) -> Option<f64> {
+        self.progress().map(|(fraction, _)| fraction)
+    }
     /// Opening the lesson by navigation starts the images.
     fn run_from_step(&self) -> Option<usize> {
         Some(0)

@@ -570,4 +570,7 @@ impl Lesson for EstimatorRace {
     fn has_run(&self) -> bool {
         self.race.is_some() || !self.studies.is_empty()
     }
+    fn run_progress(&self) -> Option<f64> {
+        self.race.as_ref().map(Race::progress)
+    }
 }
