@@ -2,7 +2,7 @@
 // time. Serves web/ (built by scripts/build_web.sh), opens `index.html?run#HASH` in
 // Debian's headless chromium (SwiftShader, as the browser test), and prints the run's
 // progress (`window.steradian.run_progress_json()`, the open lesson's fraction done)
-// every 10 s and at the end, with the animation frames the page drew meanwhile.
+// every 10 s, with the app's frames in those 10 s and the longest frame's own work.
 //
 //   node tests/web/progress.mjs [HASH] [SECONDS]     (default: estimator-race 60)
 import { spawn, execSync } from "node:child_process";
@@ -51,8 +51,9 @@ try {
     last = JSON.parse(await page.evaluate(() => window.steradian.run_progress_json()));
     const work = JSON.parse(await page.evaluate(() => window.steradian.frame_work_json()));
     const pct = last.progress === null ? "no run" : `${(100 * last.progress).toFixed(1)} %`;
-    console.log(`${hash}: ${t} s: ${pct}, ${work.frames} app frames, longest frame work ` +
-      `${work.max_ms.toFixed(1)} ms`);
+    await page.evaluate(() => window.steradian.frame_work_reset());
+    console.log(`${hash}: ${t} s: ${pct}; in the last 10 s ${work.frames} app frames, ` +
+      `the longest frame's own work ${work.max_ms.toFixed(1)} ms`);
     if (last.progress !== null && last.progress >= 1) break;
   }
 } finally {
