@@ -8,7 +8,8 @@
 // native CLI (`steradian converge --json --no-timing`) for the same inputs and seed. A
 // third starts the estimator race (`?run`) and checks that the page keeps drawing frames
 // while the race runs in time slices; a fourth does the same with the picture lesson
-// (`#picture`), whose exact and Monte Carlo images are computed in time slices.
+// (`#picture`), whose exact and Monte Carlo images are computed in time slices, and a
+// fifth with the visibility lesson (`#visibility`), which samples a few directions a frame.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { spawn, execSync } from "node:child_process";
@@ -345,4 +346,8 @@ test("the race runs in time slices without freezing the page", { timeout: 180_00
 
 test("the picture lesson computes its images in time slices without freezing the page", { timeout: 180_000 }, async () => {
   await runsInSlices("picture", "picture");
+});
+
+test("the visibility lesson samples with ?run without freezing the page", { timeout: 180_000 }, async () => {
+  await runsInSlices("visibility", "visibility lesson");
 });
