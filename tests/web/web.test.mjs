@@ -281,8 +281,9 @@ test("wasm and native give bit-identical convergence studies", { timeout: 180_00
 });
 
 /** Opens `hash` with `?run` (the desktop's --run) and checks that the page keeps drawing
- * frames while the lesson's run goes on in time slices, and that its view changes. */
-async function runsInSlices(hash, what) {
+ * frames while the lesson's run goes on in time slices, and that its view changes;
+ * `prepare(page)`, if given, acts on the page once it draws (e.g. to go to a later step). */
+async function runsInSlices(hash, what, prepare) {
   const port = 8000 + Math.floor(Math.random() * 900);
   const server = await serve(port);
   const browser = await chromium.launch({
@@ -302,6 +303,11 @@ async function runsInSlices(hash, what) {
       await page.waitForTimeout(250);
     }
     assert.ok(first.nonBackground > 0.02, `the ${what} lesson stayed blank\n${logs.join("\n")}`);
+    if (prepare) {
+      await prepare(page);
+      await page.waitForTimeout(1500);
+      first = await canvasStats(page);
+    }
     // While the run goes on, the page keeps answering: animation frames keep coming, and
     // no frame's own work (the app's ui pass: the run's time slice and the layout) waits
     // on the computation. The browser's drawing is left out of the work figure:
@@ -349,5 +355,14 @@ test("the picture lesson computes its images in time slices without freezing the
 });
 
 test("the visibility lesson samples with ?run without freezing the page", { timeout: 180_000 }, async () => {
-  await runsInSlices("visibility", "visibility lesson");
+  // Its first step shows the lamp only; step 4 (three PageDowns on) draws the sampled
+  // directions, stopping at the nearest surface, and the points on the lamp with their
+  // shadow rays, as the run takes them.
+  await runsInSlices("visibility", "visibility lesson", async (page) => {
+    await page.focus("#steradian_canvas");
+    for (let i = 0; i < 3; i++) {
+      await page.keyboard.press("PageDown");
+      await page.waitForTimeout(300);
+    }
+  });
 });
