@@ -1,6 +1,7 @@
 //! Hall scale: every lesson at 1920×1080 with UI scale 2.0 and at 1280×720 with 1.6, in
 //! both languages, in the normal and the presentation view. In each: no legend overlaps
-//! its plot (legends are drawn outside the plot area), the control that starts a run is
+//! its plot (legends are drawn outside the plot area) or squeezes it (every plot at least
+//! 60 points each way), the control that starts a run is
 //! on screen, and in the presentation view the lesson list is gone and the figure has most
 //! of the width. Snapshots: every lesson in the presentation view at 2.0 in Russian, and
 //! in the normal view at 1.6 on 1280×720 in English. A second test draws the lessons
@@ -153,6 +154,11 @@ fn legend_problems(ctx: &egui::Context, at: &str, drawn: bool) -> Vec<String> {
         }
         if !screen.expand(1.0).contains_rect(p.legend) {
             problems.push(format!("{at}: legend {:?} off screen", p.legend));
+        }
+        // A legend laid out beside its plot instead of above it squeezed the plot to a
+        // sliver (lesson 7 once): every plot keeps a readable size.
+        if p.plot.width() < 60.0 || p.plot.height() < 60.0 {
+            problems.push(format!("{at}: plot {:?} squeezed to a sliver", p.plot));
         }
     }
     problems

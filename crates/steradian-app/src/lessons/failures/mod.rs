@@ -170,8 +170,10 @@ impl Failures {
         };
         let w = ui.available_width();
         let h = ui.available_height();
+        // Side by side, each panel's title above its plot.
+        let top_down = egui::Layout::top_down(egui::Align::Min);
         ui.horizontal(|ui| {
-            ui.allocate_ui(egui::vec2((0.5 * w - 4.0).max(0.0), h), |ui| {
+            ui.allocate_ui_with_layout(egui::vec2((0.5 * w - 4.0).max(0.0), h), top_down, |ui| {
                 panel(
                     ui,
                     "pole_theta_phi",
@@ -181,16 +183,20 @@ impl Failures {
                 );
             });
             if cx.step >= 1 {
-                ui.allocate_ui(egui::vec2((0.5 * w - 4.0).max(0.0), h), |ui| {
-                    panel(
-                        ui,
-                        "pole_hemisphere",
-                        cx.lang
-                            .tr("равномерно по полусфере", "uniform on the hemisphere"),
-                        uh,
-                        Color32::from_rgb(90, 200, 120),
-                    );
-                });
+                ui.allocate_ui_with_layout(
+                    egui::vec2((0.5 * w - 4.0).max(0.0), h),
+                    top_down,
+                    |ui| {
+                        panel(
+                            ui,
+                            "pole_hemisphere",
+                            cx.lang
+                                .tr("равномерно по полусфере", "uniform on the hemisphere"),
+                            uh,
+                            Color32::from_rgb(90, 200, 120),
+                        );
+                    },
+                );
             }
         });
     }

@@ -165,8 +165,24 @@ impl ThetaPhi {
         let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
         let painter = ui.painter_at(rect);
         let legend_w = 140.0;
-        let centre = rect.center() - egui::vec2(legend_w * 0.5, 0.0);
-        let radius = (0.5 * (rect.width() - legend_w)).min(0.5 * rect.height()) - 24.0;
+        let font = egui::FontId::proportional(14.0);
+        let text = ui.visuals().strong_text_color();
+        // Room right of the disk for the picked cell's labels ("w = sinθ dφ"), so that
+        // they do not run into the colour bar — unless the figure is so narrow that the
+        // disk would shrink below a readable size.
+        let radius_with = |label_w: f32| {
+            (0.5 * (rect.width() - legend_w - label_w)).min(0.5 * rect.height()) - 24.0
+        };
+        let mut label_w = painter
+            .layout_no_wrap("w = sinθ dφ".to_owned(), font.clone(), text)
+            .size()
+            .x
+            + 12.0;
+        if radius_with(label_w) < 40.0 {
+            label_w = 0.0;
+        }
+        let centre = rect.center() - egui::vec2(0.5 * (legend_w + label_w), 0.0);
+        let radius = radius_with(label_w);
         if radius < 10.0 {
             return;
         }
@@ -240,8 +256,6 @@ impl ThetaPhi {
         outline.push(to_screen(t0, p0));
         let hl = Stroke::new(2.5 * cx.line, Color32::WHITE);
         painter.add(egui::Shape::line(outline, hl));
-        let font = egui::FontId::proportional(14.0);
-        let text = ui.visuals().strong_text_color();
         painter.text(
             to_screen(0.5 * (t0 + t1), p0) + egui::vec2(6.0, 4.0),
             egui::Align2::LEFT_TOP,
@@ -261,14 +275,25 @@ impl ThetaPhi {
             radius,
             Stroke::new(1.5 * cx.line, ui.visuals().text_color()),
         );
-        painter.text(
-            centre + egui::vec2(0.0, radius + 6.0),
-            egui::Align2::CENTER_TOP,
-            cx.lang.tr(
-                "вид сверху: точка (θ, φ) на радиусе sinθ",
-                "top view: the point (θ, φ) at radius sinθ",
-            ),
+        // The caption under the disk, wrapped to the space left of the colour bar and
+        // kept inside the figure.
+        let caption = painter.layout(
+            cx.lang
+                .tr(
+                    "вид сверху: точка (θ, φ) на радиусе sinθ",
+                    "top view: the point (θ, φ) at radius sinθ",
+                )
+                .to_owned(),
             font.clone(),
+            ui.visuals().weak_text_color(),
+            (rect.width() - legend_w).max(60.0),
+        );
+        let left = (centre.x - 0.5 * caption.size().x)
+            .min(rect.right() - legend_w - caption.size().x)
+            .max(rect.left());
+        painter.galley(
+            Pos2::new(left, centre.y + radius + 6.0),
+            caption,
             ui.visuals().weak_text_color(),
         );
         if cx.step >= 1 && max > 0.0 {
@@ -342,7 +367,10 @@ impl Lesson for ThetaPhi {
         if cx.step >= 2 {
             let h = ui.available_height();
             let w = ui.available_width();
-            ui.allocate_ui(egui::vec2(w, h * 0.55), |ui| {
+            // The top view takes 55 % of the height, less on a short screen, so that the
+            // charts below keep room for their legends, axes and curves (about 230 points).
+            let top = (0.55 * h).min(h - 230.0).max(0.35 * h);
+            ui.allocate_ui(egui::vec2(w, top), |ui| {
                 self.draw_hemisphere(ui, &cache, cx);
             });
             Self::plot(ui, &cache, cx);

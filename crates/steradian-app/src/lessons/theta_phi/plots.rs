@@ -27,11 +27,14 @@ impl ThetaPhi {
             });
         let w = ui.available_width();
         let h = ui.available_height();
+        // Side by side, each chart with its legend above it (a child of a horizontal row
+        // would otherwise lay the legend out beside the plot, squeezing it).
+        let top_down = egui::Layout::top_down(egui::Align::Min);
         ui.horizontal(|ui| {
-            ui.allocate_ui(egui::vec2((0.55 * w - 4.0).max(0.0), h), |ui| {
+            ui.allocate_ui_with_layout(egui::vec2((0.55 * w - 4.0).max(0.0), h), top_down, |ui| {
                 Self::error_plot(ui, levels, here, cx);
             });
-            ui.allocate_ui(egui::vec2((0.45 * w - 4.0).max(0.0), h), |ui| {
+            ui.allocate_ui_with_layout(egui::vec2((0.45 * w - 4.0).max(0.0), h), top_down, |ui| {
                 Self::sum_plot(ui, cache, levels, cx);
             });
         });
