@@ -70,7 +70,10 @@ impl std::fmt::Debug for Failures {
     }
 }
 
-/// The readout name of a series' last point: `label (x = …)`, N as an integer.
+/// The readout name of a series' last point, saying what the number is: "relative RMSE
+/// of area at N = 4096" ("отн. RMSE: по площади при N = 4096"); where the series' label
+/// names its quantity itself (case (e): the exact ω, the small-patch form's error) the
+/// label alone. N as an integer.
 #[must_use]
 pub fn series_readout_name(case: Case, s: &Series, x: f64, lang: Lang) -> String {
     let xs = if x.fract() == 0.0 && x.abs() < 1e7 {
@@ -78,7 +81,20 @@ pub fn series_readout_name(case: Case, s: &Series, x: f64, lang: Lang) -> String
     } else {
         format::number(x)
     };
-    format!("{} ({} = {xs})", s.id.label(lang), case_x_symbol(case))
+    let label = s.id.label(lang);
+    let at = format!("{} = {xs}", case_x_symbol(case));
+    let quantity = match case {
+        Case::SmallPatch => None,
+        Case::Grazing => Some("E"),
+        Case::F32Distance => Some(lang.tr("|отн. ошибка|", "|relative error|")),
+        _ => Some(lang.tr("отн. RMSE", "relative RMSE")),
+    };
+    match (quantity, lang) {
+        (None, Lang::Ru) => format!("{label} при {at}"),
+        (None, Lang::En) => format!("{label} at {at}"),
+        (Some(q), Lang::Ru) => format!("{q}: {label} при {at}"),
+        (Some(q), Lang::En) => format!("{q} of {label} at {at}"),
+    }
 }
 
 /// The number of points in each panel of the pole picture of case (d).

@@ -159,3 +159,45 @@ mod cases {
         );
     }
 }
+
+#[cfg(test)]
+mod readouts {
+    use steradian::estimate::estimators::EstimatorKind;
+
+    use super::super::cases::Case;
+    use super::super::series::{Series, SeriesId};
+    use super::super::series_readout_name;
+    use crate::i18n::Lang;
+
+    fn series(id: SeriesId) -> Series {
+        Series {
+            id,
+            fails: true,
+            points: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_readout_says_what_its_number_is_and_where() {
+        let area = series(SeriesId::Estimator(EstimatorKind::Area));
+        assert_eq!(
+            series_readout_name(Case::CloseLight, &area, 4096.0, Lang::En),
+            "relative RMSE of area at N = 4096"
+        );
+        assert_eq!(
+            series_readout_name(Case::CloseLight, &area, 4096.0, Lang::Ru),
+            "отн. RMSE: по площади при N = 4096"
+        );
+        // Case (e)'s labels name their quantity: no prefix.
+        let omega = series(SeriesId::ExactOmega);
+        assert_eq!(
+            series_readout_name(Case::SmallPatch, &omega, 8.0, Lang::En),
+            "exact ω at r = 8"
+        );
+        let clipped = series(SeriesId::Clipped);
+        assert_eq!(
+            series_readout_name(Case::F32Distance, &clipped, 1000.0, Lang::En),
+            "|relative error| of clipped at the horizon at d/R = 1000"
+        );
+    }
+}
