@@ -44,12 +44,14 @@ for id in "${lessons[@]}"; do
     picture) extra=(--run --step 2 --exit-after-frames 400) ;;
     estimator_race) extra=(--run --exit-after-frames 400) ;;
   esac
+  # `--export-dir exports`: the export rows show that folder, never this machine's paths.
   # The app exits by itself once the PNG is written (status 0) or cannot be (status 1,
   # one line on stderr); the timeout is only a safety net.
   log="$runtime/$id.log"
   rc=0
   DISPLAY=$display XDG_RUNTIME_DIR=$runtime timeout 300 "$bin" --fresh --lesson "$id" \
     --screenshot "$png" "${extra[@]}" --size "$size" --scale "$scale" --lang en \
+    --export-dir exports \
     >"$log" 2>&1 || rc=$?
   if [ "$rc" -ne 0 ] || [ ! -s "$png" ]; then
     echo "FAIL $id: exit status $rc$([ "$rc" -eq 124 ] && echo ' (timed out)'): $(tail -n 1 "$log")"
