@@ -53,7 +53,7 @@ pub use read::MAX_SCENE_BYTES;
 mod tests;
 mod write;
 
-use crate::error::{Error, Result, finite_result};
+use crate::error::{Result, finite_result};
 use crate::geometry::{Disk, Receiver, Rectangle, Shape, ShapeKind};
 use crate::radiometry::{self, Emitter, Sky, SkyModel};
 use crate::solid_angle;
@@ -312,12 +312,12 @@ impl Scene {
         let p = receiver.point();
         for (i, e) in self.emitters.iter().enumerate() {
             if let Some(reason) = placement_fault(p, e.shape(), "emitter") {
-                return Err(Error::invalid(format!("emitter[{i}]"), reason));
+                return Err(crate::Error::invalid(format!("emitter[{i}]"), reason));
             }
         }
         for (i, shape) in self.occluders.iter().enumerate() {
             if let Some(reason) = placement_fault(p, shape, "occluder") {
-                return Err(Error::invalid(format!("occluder[{i}]"), reason));
+                return Err(crate::Error::invalid(format!("occluder[{i}]"), reason));
             }
         }
         Ok(Self {
