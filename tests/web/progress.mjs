@@ -5,39 +5,15 @@
 // every 10 s, with the app's frames in those 10 s and the longest frame's own work.
 //
 //   node tests/web/progress.mjs [HASH] [SECONDS]     (default: estimator-race 60)
-import { spawn, execSync } from "node:child_process";
-import path from "node:path";
-import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
+import { serve, launchChromium } from "./browser.mjs";
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const root = path.resolve(here, "../..");
 const hash = process.argv[2] ?? "estimator-race";
 const seconds = Number(process.argv[3] ?? 60);
 
-function chromiumPath() {
-  for (const name of ["chromium", "chromium-browser"]) {
-    try {
-      return execSync(`command -v ${name}`, { encoding: "utf8" }).trim();
-    } catch {}
-  }
-  throw new Error("Debian's chromium is not installed (apt-get install chromium)");
-}
-
 const port = 8000 + Math.floor(Math.random() * 900);
-const server = spawn("python3", ["-m", "http.server", "--bind", "127.0.0.1", "--directory",
-  path.join(root, "web"), String(port)], { stdio: "ignore" });
-for (let i = 0; i < 50; i++) {
-  try {
-    if ((await fetch(`http://127.0.0.1:${port}/index.html`)).ok) break;
-  } catch {}
-  await new Promise((r) => setTimeout(r, 100));
-}
-const browser = await chromium.launch({
-  executablePath: chromiumPath(),
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
-    "--enable-unsafe-swiftshader", "--no-first-run"],
-});
+const server = await serve(port);
+const browser = await launchChromium(chromium);
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await page.goto(`http://127.0.0.1:${port}/index.html?run#${hash}`);

@@ -12,40 +12,18 @@
 // fifth with the visibility lesson (`#visibility`), which samples a few directions a frame.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { spawn, execSync } from "node:child_process";
+import { execSync } from "node:child_process";
 import { mkdirSync, existsSync, readFileSync } from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { inflateSync } from "node:zlib";
 import { chromium } from "playwright-core";
+import { serve, launchChromium } from "./browser.mjs";
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, "../..");
 const out = path.join(root, "target", "web-test");
 mkdirSync(out, { recursive: true });
-
-function chromiumPath() {
-  for (const name of ["chromium", "chromium-browser"]) {
-    try {
-      return execSync(`command -v ${name}`, { encoding: "utf8" }).trim();
-    } catch {}
-  }
-  throw new Error("Debian's chromium is not installed (apt-get install chromium)");
-}
-
-async function serve(port) {
-  const server = spawn("python3", ["-m", "http.server", "--bind", "127.0.0.1", "--directory",
-    path.join(root, "web"), String(port)], { stdio: "ignore" });
-  for (let i = 0; i < 50; i++) {
-    try {
-      const r = await fetch(`http://127.0.0.1:${port}/index.html`);
-      if (r.ok) return server;
-    } catch {}
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  server.kill();
-  throw new Error("http.server did not start");
-}
 
 /** Decodes an 8-bit RGB or RGBA PNG (what Chromium's screenshots are) into pixels. */
 function decodePng(buf) {
@@ -131,12 +109,8 @@ test("the web app draws, follows hash links and changes the view", { timeout: 18
     "web/pkg is missing: run scripts/build_web.sh first");
   const port = 8000 + Math.floor(Math.random() * 900);
   const server = await serve(port);
-  const browser = await chromium.launch({
-    executablePath: chromiumPath(),
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
-      "--enable-unsafe-swiftshader", "--disable-background-networking",
-      "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
-  });
+  const browser = await launchChromium(chromium, ["--disable-background-networking",
+    "--disable-component-update", "--disable-sync", "--disable-quic"]);
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const logs = [];
@@ -233,11 +207,7 @@ test("wasm and native give bit-identical convergence studies", { timeout: 180_00
   const cli = cliPath();
   const port = 8000 + Math.floor(Math.random() * 900);
   const server = await serve(port);
-  const browser = await chromium.launch({
-    executablePath: chromiumPath(),
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
-      "--enable-unsafe-swiftshader", "--no-first-run"],
-  });
+  const browser = await launchChromium(chromium);
   try {
     const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
     await page.goto(`http://127.0.0.1:${port}/index.html`);
@@ -286,11 +256,7 @@ test("wasm and native give bit-identical convergence studies", { timeout: 180_00
 async function runsInSlices(hash, what, prepare) {
   const port = 8000 + Math.floor(Math.random() * 900);
   const server = await serve(port);
-  const browser = await chromium.launch({
-    executablePath: chromiumPath(),
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
-      "--enable-unsafe-swiftshader", "--no-first-run"],
-  });
+  const browser = await launchChromium(chromium);
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const logs = [];
